@@ -1,0 +1,243 @@
+// `trackdyn steady`: the steady-state low-speed skid-steer analysis (seed 001) from the shell.
+#include "steady_command.hpp"
+
+#include <fmt/format.h>
+
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "trackdyn/io/json.hpp"
+#include "trackdyn/steady/charts.hpp"
+#include "trackdyn/steady/skid_steer.hpp"
+
+namespace trackdyn::cli {
+
+namespace {
+struct SteadyOptions {
+  std::string vehicle_file, terrain_file, out_dir;
+  std::optional<double> mu, srr, accel, power_kW;
+  std::string steer_ratio, radius, gradient = "0";
+  double speed = 1.0;
+  std::vector<std::string> sets;
+  bool plot = false, quiet = false;
+};
+
+struct Column {
+  const char* name;
+  std::function<double(const steady::SteadyResult&)> get;
+  bool always = false;  // also meaningful for results that are not ok
+};
+
+const std::vector<Column>& columns() {
+  using R = steady::SteadyResult;
+  static const std::vector<Column> cols = {
+      {"steer_ratio", [](const R& r) { return r.steer_ratio; }},
+      {"radius_m", [](const R& r) { return r.radius_m; }},
+      {"operating_condition", [](const R& r) { return r.operating_condition; }, true},
+      {"operating_condition_limit", [](const R& r) { return r.operating_condition_limit; }, true},
+      {"beta_outer", [](const R& r) { return r.tracks.beta_outer; }},
+      {"beta_inner", [](const R& r) { return r.tracks.beta_inner; }},
+      {"force_outer_nd", [](const R& r) { return r.tracks.force_outer; }},
+      {"force_inner_nd", [](const R& r) { return r.tracks.force_inner; }},
+      {"moment_outer_nd", [](const R& r) { return r.tracks.moment_outer; }},
+      {"moment_inner_nd", [](const R& r) { return r.tracks.moment_inner; }},
+      {"force_outer_N", [](const R& r) { return r.force_outer_N; }},
+      {"force_inner_N", [](const R& r) { return r.force_inner_N; }},
+      {"torque_outer_Nm", [](const R& r) { return r.torque_outer_Nm; }},
+      {"torque_inner_Nm", [](const R& r) { return r.torque_inner_Nm; }},
+      {"speed_mps", [](const R& r) { return r.speed_mps; }, true},
+      {"acceleration_mps2", [](const R& r) { return r.acceleration_mps2; }, true},
+      {"yaw_rate_radps", [](const R& r) { return r.yaw_rate_radps; }},
+      {"sprocket_speed_outer_radps", [](const R& r) { return r.sprocket_speed_outer_radps; }},
+      {"sprocket_speed_inner_radps", [](const R& r) { return r.sprocket_speed_inner_radps; }},
+      {"slip_factor", [](const R& r) { return r.slip_factor; }},
+      {"power_regenerative_W", [](const R& r) { return r.power_regenerative_W; }},
+      {"power_non_regenerative_W", [](const R& r) { return r.power_non_regenerative_W; }},
+      {"power_required_W", [](const R& r) { return r.power_required_W; }},
+      {"lateral_acceleration_mps2", [](const R& r) { return r.lateral_acceleration_mps2; }},
+  };
+  return cols;
+}
+
+// The requested value (steer ratio or radius) stays visible in rows that failed.
+bool shown(const Column& c, const steady::SteadyResult& r, const steady::SteadyCase& in) {
+  if (r.ok() || c.always) return true;
+  const std::string n = c.name;
+  return (n == "steer_ratio" && in.steer_ratio) || (n == "radius_m" && in.radius_m);
+}
+double requested(const Column& c, const steady::SteadyResult& r, const steady::SteadyCase& in) {
+  const std::string n = c.name;
+  if (!r.ok() && n == "steer_ratio" && in.steer_ratio) return *in.steer_ratio;
+  if (!r.ok() && n == "radius_m" && in.radius_m) return *in.radius_m;
+  return c.get(r);
+}
+
+std::string to_csv(const std::vector<steady::SteadyResult>& rs, const std::vector<steady::SteadyCase>& cases) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "status");
+  for (const auto& c : columns()) fmt::format_to(std::back_inserter(out), ",{}", c.name);
+  out.push_back('\n');
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    fmt::format_to(std::back_inserter(out), "{}", steady::to_string(rs[i].status));
+    for (const auto& c : columns()) {
+      if (shown(c, rs[i], cases[i])) fmt::format_to(std::back_inserter(out), ",{:.10g}", requested(c, rs[i], cases[i]));
+      else out.push_back(',');
+    }
+    out.push_back('\n');
+  }
+  return fmt::to_string(out);
+}
+
+nlohmann::json to_json(const std::vector<steady::SteadyResult>& rs, const std::vector<steady::SteadyCase>& cases) {
+  auto arr = nlohmann::json::array();
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    nlohmann::json o;
+    o["status"] = steady::to_string(rs[i].status);
+    if (!rs[i].ok()) o["message"] = rs[i].message;
+    o["beyond_low_speed_validity"] = rs[i].beyond_low_speed_validity;
+    for (const auto& c : columns())
+      if (shown(c, rs[i], cases[i])) o[c.name] = requested(c, rs[i], cases[i]);
+    arr.push_back(std::move(o));
+  }
+  return arr;
+}
+
+void print_table(const Vehicle& v, const Terrain& t, const std::vector<steady::SteadyResult>& rs,
+                 const std::vector<steady::SteadyCase>& cases) {
+  fmt::memory_buffer out;
+  auto it = std::back_inserter(out);
+  const auto& first = rs.front();
+  fmt::format_to(it, "trackdyn steady: {} on {} (mu = {:g})\n", v.name.empty() ? "vehicle" : v.name,
+                 t.name.empty() ? "terrain" : t.name, t.mu_longitudinal());
+  fmt::format_to(it, "C/L = {:.4f}   X'e limit = +-{:.4f}   X'e = {:.4f}\n\n", first.geometric_ratio,
+                 first.operating_condition_limit, first.operating_condition);
+  fmt::format_to(it, "{:>8} {:>9} {:>8} {:>8} {:>7} {:>7} {:>9} {:>9} {:>8} {:>8} {:>6} {:>9} {:>9}  {}\n", "n", "R[m]",
+                 "beta_o", "beta_i", "X'o", "X'i", "To[kNm]", "Ti[kNm]", "wo[r/s]", "wi[r/s]", "SF", "Preg[kW]",
+                 "Pnrg[kW]", "status");
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    const auto& r = rs[i];
+    if (!r.ok()) {
+      const auto show = [](std::optional<double> x) { return x ? fmt::format("{:.3f}", *x) : std::string("-"); };
+      fmt::format_to(it, "{:>8} {:>9}  {}: {}\n", show(cases[i].steer_ratio), show(cases[i].radius_m),
+                     steady::to_string(r.status), r.message);
+      continue;
+    }
+    fmt::format_to(it, "{:>8.3f} {:>9.3f} {:>8.4f} {:>8.4f} {:>7.4f} {:>7.4f} {:>9.3f} {:>9.3f} {:>8.3f} {:>8.3f} {:>6.4f} {:>9.2f} {:>9.2f}  {}{}\n",
+                   r.steer_ratio, r.radius_m, r.tracks.beta_outer, r.tracks.beta_inner, r.tracks.force_outer,
+                   r.tracks.force_inner, r.torque_outer_Nm / 1e3, r.torque_inner_Nm / 1e3,
+                   r.sprocket_speed_outer_radps, r.sprocket_speed_inner_radps, r.slip_factor,
+                   r.power_regenerative_W / 1e3, r.power_non_regenerative_W / 1e3, "ok",
+                   r.beyond_low_speed_validity ? " (lateral acceleration > 0.3 g: beyond low-speed validity)" : "");
+  }
+  fwrite(out.data(), 1, out.size(), stdout);
+}
+
+std::string charts_csv(const std::vector<steady::ChartRow>& rows, const char* header) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "{}\n", header);
+  for (const auto& r : rows) {
+    for (std::size_t k = 0; k < r.size(); ++k) fmt::format_to(std::back_inserter(out), "{}{:.10g}", k ? "," : "", r[k]);
+    out.push_back('\n');
+  }
+  return fmt::to_string(out);
+}
+
+int run_steady(const SteadyOptions& o) {
+  // Everything is read and validated before any file is written.
+  std::vector<std::string> vehicle_sets, terrain_sets;
+  for (const auto& s : o.sets) {
+    if (s.rfind("vehicle.", 0) == 0) vehicle_sets.push_back(s.substr(8));
+    else if (s.rfind("terrain.", 0) == 0) terrain_sets.push_back(s.substr(8));
+    else throw UsageError(fmt::format("--set {}: expected vehicle.<field>=value or terrain.<field>=value", s));
+  }
+  const Vehicle vehicle = load_vehicle(o.vehicle_file, vehicle_sets);
+  Terrain terrain = o.terrain_file.empty() ? default_hard_ground() : load_terrain(o.terrain_file);
+  if (o.mu) terrain_sets.push_back(fmt::format("friction_coefficient={}", *o.mu));
+  if (o.srr) terrain_sets.push_back(fmt::format("specific_rolling_resistance={}", *o.srr));
+  for (const auto& kv : terrain_sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw UsageError("--set terrain." + kv + ": expected key=value");
+    try {
+      schema::set_field(terrain, kv.substr(0, eq), kv.substr(eq + 1));
+    } catch (const ConfigError& e) {
+      throw ConfigError(o.terrain_file.empty() ? "command line" : o.terrain_file, "terrain." + e.field(), e.problem());
+    }
+  }
+  if (o.steer_ratio.empty() == o.radius.empty()) throw UsageError("give exactly one of --steer-ratio and --radius");
+  steady::SteadyCase base;
+  base.speed_mps = o.speed;
+  base.gradient_deg = parse_gradient_deg(o.gradient, "--gradient");
+  base.acceleration_mps2 = o.accel.value_or(0.0);
+  base.available_power_kW = o.power_kW;
+  std::vector<steady::SteadyCase> cases;
+  const bool by_ratio = !o.steer_ratio.empty();
+  for (double x : parse_values(by_ratio ? o.steer_ratio : o.radius, by_ratio ? "--steer-ratio" : "--radius")) {
+    steady::SteadyCase c = base;
+    (by_ratio ? c.steer_ratio : c.radius_m) = x;
+    cases.push_back(c);
+  }
+  std::vector<steady::SteadyResult> results;
+  try {
+    results = steady::solve_batch(vehicle, terrain, cases);
+  } catch (const ConfigError& e) {  // a case value out of range: name the option
+    throw UsageError(fmt::format("command line: {} ({})", e.problem(), e.field()));
+  }
+
+  if (!o.quiet) print_table(vehicle, terrain, results, cases);
+  if (!o.out_dir.empty()) {
+    const OutputDir out(o.out_dir);
+    out.write("steady.csv", to_csv(results, cases));
+    nlohmann::json summary;
+    summary["command"] = "trackdyn steady";
+    summary["vehicle_file"] = o.vehicle_file;
+    summary["vehicle"] = io::to_json(vehicle);
+    summary["terrain"] = io::to_json(terrain);
+    summary["case"] = io::to_json(base);
+    summary["geometric_ratio"] = results.front().geometric_ratio;
+    summary["operating_condition_limit"] = results.front().operating_condition_limit;
+    summary["results"] = to_json(results, cases);
+    out.write("steady.json", summary.dump(2) + "\n");
+    if (o.plot) {
+      const auto ch = steady::make_charts();
+      out.write("chart_track.csv", charts_csv(ch.track, "force_nd,beta,moment_nd"));
+      out.write("chart_track_forces.csv", charts_csv(ch.track_forces, "geometric_ratio,operating_condition,force_inner_nd,force_outer_nd"));
+      out.write("chart_level_ground.csv", charts_csv(ch.level_ground, "geometric_ratio,force_nd,beta"));
+      out.write("chart_limit.csv", charts_csv(ch.limit, "geometric_ratio,operating_condition_limit"));
+      const int rc = run_python_script("plot_steady.py", {o.out_dir, vehicle.name, fmt::format("{:.10g}", results.front().geometric_ratio)});
+      if (rc != 0) {
+        fmt::print(stderr, "trackdyn: plotting failed (exit {}); CSV and JSON are complete in {}\n", rc, o.out_dir);
+        return kPlotFailed;
+      }
+    }
+    if (!o.quiet) fmt::print("\nwrote {}/steady.csv, steady.json{}\n", o.out_dir, o.plot ? " and PNG plots" : "");
+  } else if (o.plot) {
+    throw UsageError("--plot needs --out DIR");
+  }
+  for (const auto& r : results)
+    if (!r.ok()) return kImpossible;
+  return kOk;
+}
+}  // namespace
+
+void add_steady_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<SteadyOptions>();
+  auto* cmd = app.add_subcommand("steady", "steady-state low-speed skid steer (Merritt/Steeds, RMCS): radius, torques, power");
+  cmd->add_option("vehicle", o->vehicle_file, "vehicle YAML file")->required();
+  cmd->add_option("--terrain", o->terrain_file, "terrain YAML file (default: hard ground, mu = 0.8)");
+  cmd->add_option("--mu", o->mu, "override the friction coefficient");
+  cmd->add_option("--srr", o->srr, "override the specific rolling resistance (-)");
+  cmd->add_option("--steer-ratio,-n", o->steer_ratio, "steer ratio(s): N, N1,N2,... or FROM:TO:STEP");
+  cmd->add_option("--radius,-R", o->radius, "radius of turn(s) in m (list or FROM:TO:STEP) instead of steer ratios");
+  cmd->add_option("--speed", o->speed, "vehicle speed in m/s (default 1)");
+  cmd->add_option("--gradient", o->gradient, "slope: 5% or 3deg (uphill +)");
+  cmd->add_option("--accel", o->accel, "longitudinal acceleration in m/s^2");
+  cmd->add_option("--power-kW", o->power_kW, "prescribed sprocket power in kW: solve the acceleration it supports");
+  cmd->add_option("--set", o->sets, "override a parameter: vehicle.<path>=value or terrain.<path>=value");
+  cmd->add_option("--out", o->out_dir, "write steady.csv and steady.json to this folder");
+  cmd->add_flag("--plot", o->plot, "also write PNG plots (needs --out)");
+  cmd->add_flag("--quiet,-q", o->quiet, "no table on stdout");
+  cmd->callback([o, &exit_code] { exit_code = run_steady(*o); });
+}
+
+}  // namespace trackdyn::cli

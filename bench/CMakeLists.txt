@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+file(GLOB TRACKDYN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${TRACKDYN_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE trackdyn benchmark::benchmark benchmark::benchmark_main trackdyn_warnings)
+  target_compile_definitions(${name} PRIVATE TRACKDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+endforeach()

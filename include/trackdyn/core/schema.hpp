@@ -1,0 +1,239 @@
+#pragma once
+// One schema per parameter struct, written once. Each struct has
+//     template <class V> void visit(V& v) { v.field("mass_kg", mass_kg, {.unit = "kg", ...}); ... }
+// and every archive (YAML reader, validator, --set, docs table, JSON writer) walks that one function.
+// Defaults are the members' initialisers; `required` fields have no default and must be given.
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "trackdyn/core/error.hpp"
+
+namespace trackdyn::schema {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Spec {
+  std::string_view unit = "-";
+  std::string_view doc = {};
+  double min = -kInf;
+  double max = kInf;
+  bool min_open = false;  // true: value must be > min, else >= min
+  bool max_open = false;  // true: value must be < max, else <= max
+  bool required = false;  // true: no default, the file must give it
+};
+
+template <class E>
+struct Choice {
+  std::string_view token;
+  E value;
+};
+
+// "a number > 0", "a number in [0, 90)", ...
+std::string describe_range(const Spec& spec);
+// Empty when `value` satisfies spec, else what was expected.
+std::string range_violation(double value, const Spec& spec);
+
+// Passed to a struct's optional `check(const Context&) const` for checks across fields.
+class Context {
+ public:
+  explicit Context(std::string prefix) : prefix_(std::move(prefix)) {}
+  [[noreturn]] void fail(std::string_view field, const std::string& problem) const {
+    throw ConfigError({}, join(field), problem);
+  }
+  std::string join(std::string_view field) const {
+    return prefix_.empty() ? std::string(field) : prefix_ + "." + std::string(field);
+  }
+
+ private:
+  std::string prefix_;
+};
+
+template <class T>
+concept HasCheck = requires(const T& t, const Context& c) { t.check(c); };
+
+// Keeps a dotted path while archives descend into groups.
+class PathStack {
+ public:
+  void push(std::string_view name) {
+    sizes_.push_back(path_.size());
+    if (!path_.empty()) path_ += '.';
+    path_ += name;
+  }
+  void pop() {
+    path_.resize(sizes_.back());
+    sizes_.pop_back();
+  }
+  std::string at(std::string_view name) const {
+    return path_.empty() ? std::string(name) : path_ + "." + std::string(name);
+  }
+  const std::string& current() const { return path_; }
+
+ private:
+  std::string path_;
+  std::vector<std::size_t> sizes_;
+};
+
+// Mixin giving archives the enum, group and optional-group handling in terms of the
+// derived archive's primitive `field` overloads and `enter`/`leave`/`has_group` hooks.
+template <class Derived>
+class ArchiveBase {
+ public:
+  template <class E>
+  void choice(std::string_view name, E& value, std::initializer_list<Choice<E>> choices, const Spec& spec) {
+    std::vector<std::string_view> tokens;
+    std::string token;
+    for (const auto& c : choices) {
+      tokens.push_back(c.token);
+      if (c.value == value) token = std::string(c.token);
+    }
+    self().enum_field(name, token, std::span<const std::string_view>(tokens), spec);
+    for (const auto& c : choices)
+      if (c.token == token) value = c.value;
+  }
+
+  template <class T>
+  void group(std::string_view name, T& sub, std::string_view doc = {}) {
+    self().enter(name, doc, true);
+    sub.visit(self());
+    if constexpr (HasCheck<T>) self().check_group(sub);
+    self().leave();
+  }
+
+  template <class T>
+  void optional_group(std::string_view name, std::optional<T>& sub, std::string_view doc = {}) {
+    if (!self().has_group(name, sub.has_value())) return;
+    if (!sub) sub.emplace();
+    group(name, *sub, doc);
+  }
+
+ protected:
+  template <class T>
+  void check_group(const T& sub) {
+    sub.check(Context(self().path().current()));
+  }
+
+ private:
+  Derived& self() { return static_cast<Derived&>(*this); }
+};
+
+// Checks ranges and cross-field rules of an in-memory struct.
+class Validator : public ArchiveBase<Validator> {
+ public:
+  void field(std::string_view name, double& v, const Spec& spec);
+  void field(std::string_view name, int& v, const Spec& spec);
+  void field(std::string_view name, bool&, const Spec&) { (void)name; }
+  void field(std::string_view name, std::string&, const Spec&) { (void)name; }
+  void field(std::string_view name, std::vector<double>& v, const Spec& spec);
+  void field(std::string_view name, std::optional<double>& v, const Spec& spec) {
+    if (v) field(name, *v, spec);
+  }
+  void enum_field(std::string_view, std::string&, std::span<const std::string_view>, const Spec&) {}
+  void enter(std::string_view name, std::string_view, bool) { path_.push(name); }
+  void leave() { path_.pop(); }
+  bool has_group(std::string_view, bool present) const { return present; }
+  const PathStack& path() const { return path_; }
+
+ private:
+  PathStack path_;
+};
+
+// Applies one `dotted.path=value` override (the CLI's --set).
+class Setter : public ArchiveBase<Setter> {
+ public:
+  Setter(std::string target, std::string value) : target_(std::move(target)), value_(std::move(value)) {}
+  void field(std::string_view name, double& v, const Spec& spec);
+  void field(std::string_view name, int& v, const Spec& spec);
+  void field(std::string_view name, bool& v, const Spec& spec);
+  void field(std::string_view name, std::string& v, const Spec& spec);
+  void field(std::string_view name, std::vector<double>& v, const Spec& spec);
+  void field(std::string_view name, std::optional<double>& v, const Spec& spec) {
+    double x = v.value_or(0.0);
+    const bool was = applied_;
+    field(name, x, spec);
+    if (applied_ && !was) v = x;
+  }
+  void enum_field(std::string_view name, std::string& token, std::span<const std::string_view> options,
+                  const Spec& spec);
+  void enter(std::string_view name, std::string_view, bool) { path_.push(name); }
+  void leave() { path_.pop(); }
+  bool has_group(std::string_view name, bool present) const;
+  const PathStack& path() const { return path_; }
+  bool applied() const { return applied_; }
+  std::vector<std::string> known_paths;  // collected for the "unknown key" message
+
+ private:
+  bool matches(std::string_view name);
+  PathStack path_;
+  std::string target_, value_;
+  bool applied_ = false;
+};
+
+// One row of the parameter table in docs/ (and `trackdyn schema`).
+struct DocRow {
+  std::string path, type, unit, default_value, range, doc;
+};
+
+class Describer : public ArchiveBase<Describer> {
+ public:
+  void field(std::string_view name, double& v, const Spec& spec);
+  void field(std::string_view name, int& v, const Spec& spec);
+  void field(std::string_view name, bool& v, const Spec& spec);
+  void field(std::string_view name, std::string& v, const Spec& spec);
+  void field(std::string_view name, std::vector<double>& v, const Spec& spec);
+  void field(std::string_view name, std::optional<double>& v, const Spec& spec);
+  void enum_field(std::string_view name, std::string& token, std::span<const std::string_view> options,
+                  const Spec& spec);
+  void enter(std::string_view name, std::string_view doc, bool);
+  void leave() { path_.pop(); }
+  bool has_group(std::string_view, bool) const { return true; }
+  const PathStack& path() const { return path_; }
+  template <class T>
+  void check_group(const T&) {}  // describing never validates
+  std::vector<DocRow> rows;
+
+ private:
+  void add(std::string_view name, std::string type, const Spec& spec, std::string default_value);
+  PathStack path_;
+};
+
+template <class T>
+void validate(const T& value) {
+  T copy = value;  // visit() is non-const by design (one function for read and write)
+  Validator v;
+  copy.visit(v);
+  if constexpr (HasCheck<T>) copy.check(Context({}));
+}
+
+// Applies `path=value`; throws ConfigError naming the path if unknown or invalid.
+template <class T>
+void set_field(T& value, const std::string& path, const std::string& text) {
+  Setter s(path, text);
+  value.visit(s);
+  if (!s.applied()) {
+    std::string known;
+    for (const auto& k : s.known_paths) {
+      if (!known.empty()) known += ", ";
+      known += k;
+    }
+    throw ConfigError({}, path, "no such parameter (known: " + known + ")");
+  }
+  validate(value);
+}
+
+template <class T>
+std::vector<DocRow> describe() {
+  T value{};
+  Describer d;
+  value.visit(d);
+  return d.rows;
+}
+
+std::string markdown_table(const std::vector<DocRow>& rows);
+
+}  // namespace trackdyn::schema

@@ -1,0 +1,115 @@
+#pragma once
+// The vehicle description shared by every model: plain, validated, immutable once loaded.
+// Lengths are full lengths (contact_length_m = 2L of the RMCS method, gauge_m = 2C).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "trackdyn/core/schema.hpp"
+
+namespace trackdyn {
+
+struct CentreOfGravity {
+  double x_m = 0.0;       // forward of the midpoint between the two tracks' contact centres
+  double y_m = 0.0;       // to the left of that midpoint
+  double height_m = 0.0;  // above the ground plane
+
+  template <class V>
+  void visit(V& v) {
+    v.field("x_m", x_m, {.unit = "m", .doc = "CoG ahead of the contact-patch centre (+ forward)"});
+    v.field("y_m", y_m, {.unit = "m", .doc = "CoG to the left of the vehicle centre-line"});
+    v.field("height_m", height_m, {.unit = "m", .doc = "CoG height above the ground", .min = 0.0});
+  }
+};
+
+struct RoadWheels {
+  int count = 5;
+  std::vector<double> positions_m;  // empty: evenly spaced over the contact length, rear to front
+
+  template <class V>
+  void visit(V& v) {
+    v.field("count", count, {.doc = "road (support) wheels per track", .min = 2, .max = 200});
+    v.field("positions_m", positions_m,
+            {.unit = "m", .doc = "wheel positions from the contact centre, + forward, rear to front; "
+                                 "empty = evenly spaced from -contact_length/2 to +contact_length/2"});
+  }
+};
+
+struct Track {
+  double contact_length_m = std::nan("");   // 2L
+  double gauge_m = std::nan("");            // distance between track centre-lines, 2C
+  double sprocket_radius_m = std::nan("");  // pitch radius (seed 000: D_drive/2 incl. link height)
+  double shoe_width_m = 0.0;
+  double front_track_angle_deg = 0.0;  // alpha of the free track span at the front (wheel-lift term)
+  double rear_track_angle_deg = 0.0;
+  RoadWheels road_wheels;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("contact_length_m", contact_length_m,
+            {.unit = "m", .doc = "ground-contact length of one track (2L)", .min = 0.0, .min_open = true, .required = true});
+    v.field("gauge_m", gauge_m,
+            {.unit = "m", .doc = "distance between the track centre-lines (2C)", .min = 0.0, .min_open = true, .required = true});
+    v.field("sprocket_radius_m", sprocket_radius_m,
+            {.unit = "m", .doc = "sprocket pitch radius (torque = track force x radius)", .min = 0.0, .min_open = true,
+             .required = true});
+    v.field("shoe_width_m", shoe_width_m, {.unit = "m", .doc = "track shoe width (informative)", .min = 0.0});
+    v.field("front_track_angle_deg", front_track_angle_deg,
+            {.unit = "deg", .doc = "angle between ground and the free track span at the front", .min = 0.0, .max = 90.0,
+             .max_open = true});
+    v.field("rear_track_angle_deg", rear_track_angle_deg,
+            {.unit = "deg", .doc = "angle between ground and the free track span at the rear", .min = 0.0, .max = 90.0,
+             .max_open = true});
+    v.group("road_wheels", road_wheels);
+  }
+  void check(const schema::Context& ctx) const;
+  // Road-wheel x positions (m, + forward, rear to front), explicit or evenly spaced.
+  std::vector<double> wheel_positions() const;
+};
+
+enum class SteeringPower { Regenerative, NonRegenerative };
+
+struct Driveline {
+  SteeringPower steering = SteeringPower::Regenerative;
+  double engine_power_kW = 0.0;  // 0: not given
+
+  template <class V>
+  void visit(V& v) {
+    v.choice("steering", steering,
+             {{"regenerative", SteeringPower::Regenerative}, {"non_regenerative", SteeringPower::NonRegenerative}},
+             {.doc = "steering transmission: regenerative (inner-track power returned) or not (dissipated in brakes)"});
+    v.field("engine_power_kW", engine_power_kW,
+            {.unit = "kW", .doc = "power available at the sprockets (0 = not given)", .min = 0.0});
+  }
+};
+
+struct Vehicle {
+  std::string name;
+  std::string source;  // where the numbers come from
+  double mass_kg = std::nan("");
+  double yaw_radius_of_gyration_m = 0.0;  // 0: not given (transient models require it)
+  CentreOfGravity cog;
+  Track track;
+  Driveline driveline;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("name", name, {.doc = "display name"});
+    v.field("source", source, {.doc = "provenance of the data (cite, or mark values as assumed)"});
+    v.field("mass_kg", mass_kg, {.unit = "kg", .doc = "vehicle mass", .min = 0.0, .min_open = true, .required = true});
+    v.field("yaw_radius_of_gyration_m", yaw_radius_of_gyration_m,
+            {.unit = "m", .doc = "radius of gyration about the vertical axis through the CoG (0 = not given)", .min = 0.0});
+    v.group("cog", cog, "centre of gravity");
+    v.group("track", track, "one track (both tracks are alike)");
+    v.group("driveline", driveline, "driveline and steering transmission");
+  }
+  void check(const schema::Context& ctx) const;
+
+  double weight_N(double g) const { return mass_kg * g; }
+  double semi_length_m() const { return 0.5 * track.contact_length_m; }  // RMCS L
+  double semi_track_m() const { return 0.5 * track.gauge_m; }            // RMCS C
+};
+
+Vehicle load_vehicle(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace trackdyn

@@ -1,0 +1,81 @@
+#pragma once
+// Reads any schema'd struct from YAML: unknown keys, missing required fields, wrong types and
+// out-of-range values all throw ConfigError naming the file and the dotted field path.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "trackdyn/core/schema.hpp"
+
+namespace trackdyn::io {
+
+class YamlReader : public schema::ArchiveBase<YamlReader> {
+ public:
+  // `label` names the source in messages (normally the file path).
+  static YamlReader from_file(const std::string& path);
+  static YamlReader from_string(const std::string& text, const std::string& label);
+  YamlReader(YamlReader&&) noexcept;
+  YamlReader& operator=(YamlReader&&) noexcept;
+  ~YamlReader();
+
+  // Reads the document root (or the mapping under `key` when given) into `value`, then validates it.
+  template <class T>
+  void read(T& value, const std::string& key = {}) {
+    try {
+      if (!key.empty()) enter(key, {}, true);
+      value.visit(*this);
+      if constexpr (schema::HasCheck<T>) check_group(value);
+      if (!key.empty()) leave();
+      else finish_root();
+    } catch (const ConfigError& e) {
+      throw e.with_file(label());
+    }
+  }
+  // True when the root mapping has `key`.
+  bool has_key(const std::string& key) const;
+  // The scalar string under root `key`, or `fallback`.
+  std::string scalar(const std::string& key, const std::string& fallback = {}) const;
+  // Declares a root key as known, for documents that hold more than one struct.
+  void allow_root_key(const std::string& key);
+  void finish_root();
+  const std::string& label() const;
+
+  void field(std::string_view name, double& v, const schema::Spec& spec);
+  void field(std::string_view name, int& v, const schema::Spec& spec);
+  void field(std::string_view name, bool& v, const schema::Spec& spec);
+  void field(std::string_view name, std::string& v, const schema::Spec& spec);
+  void field(std::string_view name, std::vector<double>& v, const schema::Spec& spec);
+  void field(std::string_view name, std::optional<double>& v, const schema::Spec& spec);
+  void enum_field(std::string_view name, std::string& token, std::span<const std::string_view> options,
+                  const schema::Spec& spec);
+  void enter(std::string_view name, std::string_view doc, bool);
+  void leave();
+  bool has_group(std::string_view name, bool present) const;
+  const schema::PathStack& path() const;
+
+  struct Impl;  // yaml-cpp stays out of the public headers
+
+ private:
+  explicit YamlReader(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Loads a struct from a YAML file, applies `key=value` overrides, validates. Throws ConfigError.
+template <class T>
+T load_yaml_file(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  T value{};
+  auto reader = YamlReader::from_file(path);
+  reader.read(value);
+  for (const auto& kv : overrides) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw ConfigError("--set", kv, "expected key=value");
+    try {
+      schema::set_field(value, kv.substr(0, eq), kv.substr(eq + 1));
+    } catch (const ConfigError& e) {
+      throw e.with_file(path + " (--set)");
+    }
+  }
+  return value;
+}
+
+}  // namespace trackdyn::io

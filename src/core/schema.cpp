@@ -1,0 +1,172 @@
+#include "trackdyn/core/schema.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+
+namespace trackdyn::schema {
+
+namespace {
+std::string num(double x) {
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  return fmt::format("{:g}", x);
+}
+
+double parse_double(const std::string& path, const std::string& text) {
+  double v = 0.0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  auto [ptr, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || ptr != e || !std::isfinite(v))
+    throw ConfigError({}, path, "expected a number, got '" + text + "'");
+  return v;
+}
+
+int parse_int(const std::string& path, const std::string& text) {
+  int v = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  auto [ptr, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || ptr != e) throw ConfigError({}, path, "expected an integer, got '" + text + "'");
+  return v;
+}
+
+bool parse_bool(const std::string& path, const std::string& text) {
+  if (text == "true" || text == "1" || text == "yes") return true;
+  if (text == "false" || text == "0" || text == "no") return false;
+  throw ConfigError({}, path, "expected true or false, got '" + text + "'");
+}
+
+std::string join_tokens(std::span<const std::string_view> options) {
+  std::string s;
+  for (auto o : options) {
+    if (!s.empty()) s += ", ";
+    s += o;
+  }
+  return s;
+}
+}  // namespace
+
+std::string describe_range(const Spec& spec) {
+  const bool lo = std::isfinite(spec.min), hi = std::isfinite(spec.max);
+  if (lo && hi)
+    return fmt::format("{}{}, {}{}", spec.min_open ? "(" : "[", num(spec.min), num(spec.max), spec.max_open ? ")" : "]");
+  if (lo) return fmt::format("{} {}", spec.min_open ? ">" : ">=", num(spec.min));
+  if (hi) return fmt::format("{} {}", spec.max_open ? "<" : "<=", num(spec.max));
+  return "any";
+}
+
+std::string range_violation(double value, const Spec& spec) {
+  const bool bad = !std::isfinite(value) || (spec.min_open ? !(value > spec.min) : !(value >= spec.min)) ||
+                   (spec.max_open ? !(value < spec.max) : !(value <= spec.max));
+  if (!bad) return {};
+  const std::string range = describe_range(spec);
+  const std::string_view unit = spec.unit == "-" ? std::string_view() : spec.unit;
+  return fmt::format("expected a finite number {}{}{}, got {}", range == "any" ? "" : range, unit.empty() ? "" : " ",
+                     unit, num(value));
+}
+
+// ---- Validator ----
+void Validator::field(std::string_view name, double& v, const Spec& spec) {
+  if (auto why = range_violation(v, spec); !why.empty()) throw ConfigError({}, path_.at(name), why);
+}
+void Validator::field(std::string_view name, int& v, const Spec& spec) {
+  if (auto why = range_violation(v, spec); !why.empty()) throw ConfigError({}, path_.at(name), why);
+}
+void Validator::field(std::string_view name, std::vector<double>& v, const Spec& spec) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (auto why = range_violation(v[i], spec); !why.empty())
+      throw ConfigError({}, fmt::format("{}[{}]", path_.at(name), i), why);
+}
+
+// ---- Setter ----
+bool Setter::matches(std::string_view name) {
+  const std::string full = path_.at(name);
+  known_paths.push_back(full);
+  return full == target_;
+}
+void Setter::field(std::string_view name, double& v, const Spec&) {
+  if (matches(name)) v = parse_double(target_, value_), applied_ = true;
+}
+void Setter::field(std::string_view name, int& v, const Spec&) {
+  if (matches(name)) v = parse_int(target_, value_), applied_ = true;
+}
+void Setter::field(std::string_view name, bool& v, const Spec&) {
+  if (matches(name)) v = parse_bool(target_, value_), applied_ = true;
+}
+void Setter::field(std::string_view name, std::string& v, const Spec&) {
+  if (matches(name)) v = value_, applied_ = true;
+}
+void Setter::field(std::string_view name, std::vector<double>& v, const Spec&) {
+  if (!matches(name)) return;
+  // Accepts "[a, b, c]" or "a,b,c".
+  std::string s = value_;
+  std::erase_if(s, [](char c) { return c == '[' || c == ']' || c == ' '; });
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= s.size() && !s.empty()) {
+    const auto comma = s.find(',', start);
+    out.push_back(parse_double(target_, s.substr(start, comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  v = std::move(out);
+  applied_ = true;
+}
+void Setter::enum_field(std::string_view name, std::string& token, std::span<const std::string_view> options,
+                        const Spec&) {
+  if (!matches(name)) return;
+  for (auto o : options)
+    if (o == value_) {
+      token = value_;
+      applied_ = true;
+      return;
+    }
+  throw ConfigError({}, target_, "expected one of " + join_tokens(options) + ", got '" + value_ + "'");
+}
+bool Setter::has_group(std::string_view name, bool present) const {
+  const std::string full = path_.at(name) + ".";
+  return present || target_.rfind(full, 0) == 0;
+}
+
+// ---- Describer ----
+void Describer::add(std::string_view name, std::string type, const Spec& spec, std::string default_value) {
+  rows.push_back({path_.at(name), std::move(type), std::string(spec.unit),
+                  spec.required ? std::string("required") : std::move(default_value),
+                  type == "number" || type == "integer" || type == "list of numbers" ? describe_range(spec) : "",
+                  std::string(spec.doc)});
+}
+void Describer::field(std::string_view name, double& v, const Spec& spec) { add(name, "number", spec, num(v)); }
+void Describer::field(std::string_view name, int& v, const Spec& spec) { add(name, "integer", spec, std::to_string(v)); }
+void Describer::field(std::string_view name, bool& v, const Spec& spec) {
+  add(name, "bool", spec, v ? "true" : "false");
+}
+void Describer::field(std::string_view name, std::string& v, const Spec& spec) {
+  add(name, "string", spec, v.empty() ? "\"\"" : v);
+}
+void Describer::field(std::string_view name, std::vector<double>& v, const Spec& spec) {
+  std::string d = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) d += ", ";
+    d += num(v[i]);
+  }
+  d += "]";
+  add(name, "list of numbers", spec, d);
+}
+void Describer::field(std::string_view name, std::optional<double>& v, const Spec& spec) {
+  add(name, "number", spec, v ? num(*v) : std::string("not set"));
+}
+void Describer::enum_field(std::string_view name, std::string& token, std::span<const std::string_view> options,
+                           const Spec& spec) {
+  add(name, "one of: " + join_tokens(options), spec, token);
+}
+void Describer::enter(std::string_view name, std::string_view, bool) { path_.push(name); }
+
+std::string markdown_table(const std::vector<DocRow>& rows) {
+  std::string out = "| parameter | type | unit | default | valid range | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& r : rows)
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", r.path, r.type, r.unit, r.default_value, r.range, r.doc);
+  return out;
+}
+
+}  // namespace trackdyn::schema

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB TRACKDYN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(trackdyn_tests ${TRACKDYN_TEST_SOURCES})
+target_link_libraries(trackdyn_tests PRIVATE trackdyn GTest::gtest_main trackdyn_warnings fmt::fmt)
+target_compile_definitions(trackdyn_tests PRIVATE
+  TRACKDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  TRACKDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(trackdyn_tests DISCOVERY_TIMEOUT 60)
+
+# CLI behaviour (exit codes, messages, no half-written output) and documentation drift.
+find_program(BASH bash REQUIRED)
+add_test(NAME cli.contract COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
+
+# find_package(trackdyn) from an install prefix, used by a tiny consumer project.
+if(NOT TRACKDYN_SANITIZE)
+  add_test(NAME package.consumer COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+endif()
