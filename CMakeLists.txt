@@ -51,7 +51,8 @@ set_target_properties(trackdyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Where the CLI finds its plotting script: next to the sources in the build tree, in share/ when installed.
 set(TRACKDYN_PYTHON "/usr/bin/python3" CACHE FILEPATH "Debian's python3 (with python3-matplotlib) used for plots")
 
-add_executable(trackdyn_cli apps/trackdyn.cpp apps/steady_command.cpp apps/cli_common.cpp)
+file(GLOB TRACKDYN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
+add_executable(trackdyn_cli ${TRACKDYN_CLI_SOURCES})
 set_target_properties(trackdyn_cli PROPERTIES OUTPUT_NAME trackdyn)
 target_link_libraries(trackdyn_cli PRIVATE trackdyn fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 trackdyn_warnings)
 target_compile_definitions(trackdyn_cli PRIVATE

@@ -1,0 +1,84 @@
+#pragma once
+// The track module of seed 000 (Thuvesen 1997, ch. 3-4 and Appendix A): a planar track-ground force
+// element, like a tyre model. A pure function: track kinematics + normal load + parameters -> forces,
+// moment and diagnostics. Equations, conventions and the friction regularisation: docs/track_module.md.
+//
+// Track axes: origin at the contact mid-point C, x forward along the track, y to the left, z up;
+// yaw rate positive counter-clockwise seen from above. Forces are those the ground exerts on the track.
+#include <cstddef>
+#include <vector>
+
+#include "trackdyn/core/schema.hpp"
+
+namespace trackdyn::contact {
+
+// How utilised friction depends on sliding speed (seed 000, ch. 4 / Fig. 4.1).
+enum class FrictionLaw {
+  LinearSaturated,  // mu * min(1, |v| / v_reg): linear below the regularisation speed, Coulomb above
+  Smooth,           // mu * |v| / sqrt(|v|^2 + v_reg^2)
+};
+
+struct TrackModuleParams {
+  double contact_length_m = 1.6;
+  std::vector<double> wheel_x_m;  // road-wheel positions from C, + forward, rear to front (n >= 2)
+  double mu_longitudinal = 0.8;   // mu_L
+  double mu_lateral = 0.8;        // mu_T
+  double front_track_angle_rad = 0.0;  // alpha of the free span at the front (wheel-lift term)
+  double rear_track_angle_rad = 0.0;
+  double drive_wheel_radius_m = 0.275;  // D_drive / 2 (eq. 3.17)
+  FrictionLaw law = FrictionLaw::LinearSaturated;
+  double regularisation_speed_mps = 0.01;  // v_reg
+};
+
+struct TrackKinematics {
+  double vx_mps = 0.0;       // velocity of C along the track (absolute, in track axes)
+  double vy_mps = 0.0;       // velocity of C across the track
+  double yaw_rate_radps = 0.0;
+  double belt_speed_mps = 0.0;  // v_rel: assembly relative to pads, + when driving forward (eq. 3.4)
+};
+
+struct TrackLoad {
+  double normal_load_N = 0.0;  // G, total normal load on this track (>= 0)
+  double load_centre_x_m = 0.0;  // position of the resultant normal load from C, + forward
+  double tension_force_N = 0.0;  // F_L used for the wheel-lift term dG = F_L sin(alpha) (eq. 3.2);
+                                 // the leading wheel is the front one for F_L >= 0
+};
+
+enum class LoadStatus {
+  Linear,    // eq. 3.1 / A.14 holds: all wheels loaded
+  Reshaped,  // one or more end wheels unloaded to zero (lift-off); total and centre preserved
+  Clamped,   // the load centre lies outside the outermost wheels: all load on that end wheel
+};
+
+struct WheelForce {
+  double x_m;          // position from C
+  double normal_N;     // >= 0
+  double fx_N, fy_N;   // friction on the track at this wheel
+  double slide_vx_mps, slide_vy_mps;  // pad sliding velocity relative to ground
+};
+
+struct TrackForces {
+  double longitudinal_N = 0.0;  // F_L
+  double lateral_N = 0.0;       // F_T
+  double moment_Nm = 0.0;       // M about C (about +z)
+  double drive_torque_Nm = 0.0;  // M_drive = F_L * D/2 (eq. 3.17)
+  // Spin pole (instantaneous centre of the pads' sliding motion) in track axes.
+  bool spin_pole_at_infinity = true;  // |yaw rate| below 1e-12 rad/s
+  double spin_pole_x_m = 0.0, spin_pole_y_m = 0.0;
+  LoadStatus load_status = LoadStatus::Linear;
+  int regularised_wheels = 0;  // wheels sliding slower than v_reg (regularisation engaged)
+};
+
+// Normal load per road wheel: linear profile (eq. 3.1 / A.14) with the wheel-lift term, reshaped so
+// that no wheel carries a negative load while the total and its centre stay as given.
+// Writes n = wheel_x_m.size() loads into `loads_N`.
+LoadStatus distribute_normal_load(const TrackModuleParams& p, const TrackLoad& load, double* loads_N);
+
+// Evaluates the module. `wheels` (optional) receives per-wheel forces (size n).
+TrackForces evaluate(const TrackModuleParams& p, const TrackKinematics& k, const TrackLoad& load,
+                     WheelForce* wheels = nullptr);
+
+// Throws ConfigError naming the field when parameters are invalid (n < 2, unsorted wheels, mu <= 0, ...).
+void validate(const TrackModuleParams& p);
+
+}  // namespace trackdyn::contact
