@@ -131,10 +131,10 @@ bool Setter::has_group(std::string_view name, bool present) const {
 
 // ---- Describer ----
 void Describer::add(std::string_view name, std::string type, const Spec& spec, std::string default_value) {
+  const bool numeric = type == "number" || type == "integer" || type == "list of numbers";
   rows.push_back({path_.at(name), std::move(type), std::string(spec.unit),
                   spec.required ? std::string("required") : std::move(default_value),
-                  type == "number" || type == "integer" || type == "list of numbers" ? describe_range(spec) : "",
-                  std::string(spec.doc)});
+                  numeric ? describe_range(spec) : std::string(), std::string(spec.doc)});
 }
 void Describer::field(std::string_view name, double& v, const Spec& spec) { add(name, "number", spec, num(v)); }
 void Describer::field(std::string_view name, int& v, const Spec& spec) { add(name, "integer", spec, std::to_string(v)); }
