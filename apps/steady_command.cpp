@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
@@ -89,18 +90,48 @@ std::string to_csv(const std::vector<steady::SteadyResult>& rs, const std::vecto
   return fmt::to_string(out);
 }
 
-nlohmann::json to_json(const std::vector<steady::SteadyResult>& rs, const std::vector<steady::SteadyCase>& cases) {
-  auto arr = nlohmann::json::array();
+// The JSON file is a summary: inputs, limits, status counts, the range of results and every
+// non-ok case with its reason. Per-case numbers are in the CSV (one source, no duplication).
+nlohmann::json summarise(const std::vector<steady::SteadyResult>& rs, const std::vector<steady::SteadyCase>& cases) {
+  nlohmann::json s;
+  std::map<std::string, int> counts;
+  auto failures = nlohmann::json::array();
+  const steady::SteadyResult* lo = nullptr;
+  const steady::SteadyResult* hi = nullptr;
+  bool beyond = false;
   for (std::size_t i = 0; i < rs.size(); ++i) {
-    nlohmann::json o;
-    o["status"] = steady::to_string(rs[i].status);
-    if (!rs[i].ok()) o["message"] = rs[i].message;
-    o["beyond_low_speed_validity"] = rs[i].beyond_low_speed_validity;
-    for (const auto& c : columns())
-      if (shown(c, rs[i], cases[i])) o[c.name] = requested(c, rs[i], cases[i]);
-    arr.push_back(std::move(o));
+    const auto& r = rs[i];
+    ++counts[steady::to_string(r.status)];
+    if (!r.ok()) {
+      nlohmann::json f{{"case", i}, {"status", steady::to_string(r.status)}, {"message", r.message}};
+      if (cases[i].steer_ratio) f["steer_ratio"] = *cases[i].steer_ratio;
+      if (cases[i].radius_m) f["radius_m"] = *cases[i].radius_m;
+      failures.push_back(std::move(f));
+      continue;
+    }
+    beyond = beyond || r.beyond_low_speed_validity;
+    if (!lo || r.radius_m < lo->radius_m) lo = &r;
+    if (!hi || r.radius_m > hi->radius_m) hi = &r;
   }
-  return arr;
+  s["cases"] = rs.size();
+  s["status_counts"] = counts;
+  s["not_ok"] = failures;
+  s["any_beyond_low_speed_validity"] = beyond;
+  auto pick = [](const steady::SteadyResult& r) {
+    return nlohmann::json{{"steer_ratio", r.steer_ratio}, {"radius_m", r.radius_m},
+                          {"torque_outer_Nm", r.torque_outer_Nm}, {"torque_inner_Nm", r.torque_inner_Nm},
+                          {"power_regenerative_W", r.power_regenerative_W},
+                          {"power_non_regenerative_W", r.power_non_regenerative_W}, {"slip_factor", r.slip_factor}};
+  };
+  if (lo) {
+    s["smallest_radius"] = pick(*lo);
+    s["largest_radius"] = pick(*hi);
+    s["operating_condition"] = lo->operating_condition;
+    s["tracks"] = {{"beta_outer", lo->tracks.beta_outer}, {"beta_inner", lo->tracks.beta_inner},
+                   {"force_outer_nd", lo->tracks.force_outer}, {"force_inner_nd", lo->tracks.force_inner},
+                   {"moment_outer_nd", lo->tracks.moment_outer}, {"moment_inner_nd", lo->tracks.moment_inner}};
+  }
+  return s;
 }
 
 void print_table(const Vehicle& v, const Terrain& t, const std::vector<steady::SteadyResult>& rs,
@@ -196,7 +227,8 @@ int run_steady(const SteadyOptions& o) {
     summary["case"] = io::to_json(base);
     summary["geometric_ratio"] = results.front().geometric_ratio;
     summary["operating_condition_limit"] = results.front().operating_condition_limit;
-    summary["results"] = to_json(results, cases);
+    summary["summary"] = summarise(results, cases);
+    summary["results_file"] = "steady.csv";
     out.write("steady.json", summary.dump(2) + "\n");
     if (o.plot) {
       const auto ch = steady::make_charts();

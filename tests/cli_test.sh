@@ -1,1 +1,83 @@
-exit 0
+#!/usr/bin/env bash
+# CLI contract: exit codes, messages naming file and field, and no output files on bad input.
+# Usage: cli_test.sh TRACKDYN_BINARY SOURCE_DIR
+set -u
+bin="$1"; src="$2"; data="$src/tests/data"; veh="$src/examples/vehicles/cvrt.yaml"
+work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
+pass=0; fail=0
+check() {  # check NAME CONDITION...
+  local name="$1"; shift
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
+}
+# run EXPECTED_EXIT ARGS... ; sets $out $err $rc
+run() {
+  local expect="$1"; shift
+  "$bin" "$@" >"$work/out" 2>"$work/err"; rc=$?
+  out="$(cat "$work/out")"; err="$(cat "$work/err")"
+  [ "$rc" -eq "$expect" ] || { echo "  '$*' exited $rc, expected $expect; stderr: $err"; return 1; }
+}
+contains() { case "$1" in *"$2"*) return 0 ;; *) echo "  expected '$2' in: $1"; return 1 ;; esac; }
+empty_dir() { [ ! -e "$1" ] || [ -z "$(ls -A "$1")" ] || { echo "  $1 is not empty: $(ls "$1")"; return 1; }; }
+
+# A good sweep writes CSV + JSON and a table.
+check "good run" run 0 steady "$veh" --steer-ratio 1.3:7.5:0.1 --gradient 5% --out "$work/good"
+check "table printed" contains "$out" "C/L = 0.6550"
+check "csv written" test -s "$work/good/steady.csv"
+check "json written" test -s "$work/good/steady.json"
+check "63 rows" test "$(($(wc -l <"$work/good/steady.csv") - 1))" -eq 63
+check "no temp files" test -z "$(ls "$work/good" | grep '\.tmp$')"
+
+# Bad vehicle files: exit 2, message names file and field, nothing written.
+for case in "vehicle_missing_field.yaml:track.gauge_m:missing required field" \
+            "vehicle_extra_field.yaml:colour:unknown field" \
+            "vehicle_mistyped.yaml:mass_kg:expected a number" \
+            "vehicle_negative_length.yaml:track.contact_length_m:expected a finite number > 0"; do
+  file="${case%%:*}"; rest="${case#*:}"; field="${rest%%:*}"; words="${rest#*:}"
+  check "$file exit 2" run 2 steady "$data/$file" -n 2 --out "$work/bad_$file"
+  check "$file names file" contains "$err" "$data/$file"
+  check "$file names field" contains "$err" "field '$field'"
+  check "$file says what" contains "$err" "$words"
+  check "$file writes nothing" empty_dir "$work/bad_$file"
+done
+check "mu <= 0 (flag)" run 2 steady "$veh" -n 2 --mu 0 --out "$work/bad_mu"
+check "mu names field" contains "$err" "terrain.friction_coefficient"
+check "mu writes nothing" empty_dir "$work/bad_mu"
+check "mu <= 0 (file)" run 2 steady "$veh" -n 2 --terrain "$data/terrain_zero_mu.yaml" --out "$work/bad_mu2"
+check "mu file named" contains "$err" "terrain_zero_mu.yaml"
+check "mu file writes nothing" empty_dir "$work/bad_mu2"
+check "steer ratio <= 1" run 2 steady "$veh" -n 0.9,2 --out "$work/bad_n"
+check "steer ratio named" contains "$err" "steer_ratio"
+check "steer ratio writes nothing" empty_dir "$work/bad_n"
+check "steer ratio == 1" run 2 steady "$veh" -n 1 --out "$work/bad_n1"
+check "bad range" run 2 steady "$veh" -n 3:2:0.1
+check "bad gradient" run 2 steady "$veh" -n 2 --gradient steep
+check "missing vehicle file" run 2 steady "$work/none.yaml" -n 2
+check "bad --set" run 2 steady "$veh" -n 2 --set vehicle.track.gauge=2
+check "bad --set named" contains "$err" "track.gauge"
+check "no subcommand" run 2
+
+# Physically impossible results: reported per case, exit 3, never NaN.
+check "not steerable exit 3" run 3 steady "$veh" -n 2,3 --gradient 40deg --out "$work/steep"
+check "not steerable reported" contains "$out" "not_steerable"
+check "not steerable in csv" contains "$(cat "$work/steep/steady.csv")" "not_steerable"
+check "no nan in csv" test -z "$(grep -i nan "$work/steep/steady.csv")"
+check "unreachable radius" run 3 steady "$veh" -R 0.5
+check "unreachable reported" contains "$out" "radius_unreachable"
+
+# Overrides and the schema table.
+check "--set applies" run 0 steady "$veh" -n 2 --set vehicle.track.gauge_m=2.62
+check "--set changes C/L" contains "$out" "C/L = 1.0000"
+check "schema table" run 0 schema vehicle
+check "schema lists field" contains "$out" "track.contact_length_m"
+
+# Plots (needs Debian's python3-matplotlib).
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  check "plot run" run 0 steady "$veh" --steer-ratio 1.3:7.5:0.1 --out "$work/plots" --plot -q
+  for png in fig2_track_characteristics fig4_track_forces fig5_level_ground_force fig6_steering_limit \
+             fig9_radius_vs_steer_ratio torque_power_vs_curvature; do
+    check "$png" test -s "$work/plots/$png.png"
+  done
+fi
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

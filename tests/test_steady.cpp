@@ -175,6 +175,11 @@ TEST(SteadyPair, LimitOfSteerability) {
   }
 }
 
+TEST(SteadyPair, LimitIsExactlyOneAtHalfGeometricRatio) {
+  // At C/L = 1/2 the limit has the inner track force-free: (1/2)(1 - 0) = M'(0) = 1/2, so X'e = 1.
+  EXPECT_NEAR(operating_condition_limit(0.5), 1.0, 1e-12);
+}
+
 TEST(SteadyOperatingCondition, GradientRollingResistanceAcceleration) {
   const double mu = 0.7, g = 9.81;
   EXPECT_NEAR(operating_condition(mu, std::atan(0.05), 0, 0, g), 2 * 0.05 / mu, 1e-15);

@@ -1,0 +1,2 @@
+name: ice that is too slippery
+friction_coefficient: 0

@@ -1,0 +1,6 @@
+name: mistyped
+mass_kg: five tonnes
+track:
+  contact_length_m: 1.6
+  gauge_m: 1.6
+  sprocket_radius_m: 0.275
