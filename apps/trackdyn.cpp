@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "cli_common.hpp"
+#include "run_command.hpp"
 #include "steady_command.hpp"
 #include "trackdyn/core/terrain.hpp"
 #include "trackdyn/core/vehicle.hpp"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = kOk;
   add_steady_command(app, exit_code);
+  add_run_commands(app, exit_code);
   add_schema_command(app);
   try {
     app.parse(argc, argv);

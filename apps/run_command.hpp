@@ -1,0 +1,7 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace trackdyn::cli {
+// Registers `trackdyn run` (one transient scenario) and `trackdyn study timestep`.
+void add_run_commands(CLI::App& app, int& exit_code);
+}  // namespace trackdyn::cli

@@ -1,0 +1,95 @@
+#pragma once
+// Rigid hull in the ground plane (x, y, yaw) on two seed-000 track modules at +- half the gauge, with
+// load transfer through the CoG height, on an inclined plane of any slope and direction.
+// Equations and conventions: docs/transient.md.
+//
+// Frames: ground (X, Y) in the plane of the slope, Z normal to it; body axes x forward, y left, z up,
+// origin at the CoG. Track modules use body axes (the tracks are parallel to the hull).
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "trackdyn/contact/track_module.hpp"
+#include "trackdyn/core/schema.hpp"
+#include "trackdyn/core/terrain.hpp"
+#include "trackdyn/core/vehicle.hpp"
+#include "trackdyn/driveline/drive_model.hpp"
+
+namespace trackdyn::dynamics {
+
+enum class LoadTransfer {
+  None,         // static loads only (CoG position and slope)
+  QuasiStatic,  // plus the inertia forces of the current accelerations through the CoG height
+};
+
+struct Slope {
+  double angle_deg = 0.0;             // inclination of the plane
+  double ascent_direction_deg = 0.0;  // direction of steepest ascent, from the ground X axis (CCW)
+
+  template <class V>
+  void visit(V& v) {
+    v.field("angle_deg", angle_deg, {.unit = "deg", .doc = "inclination of the ground plane", .min = 0.0, .max = 90.0,
+                                     .max_open = true});
+    v.field("ascent_direction_deg", ascent_direction_deg,
+            {.unit = "deg", .doc = "direction of steepest ascent, counter-clockwise from the ground X axis"});
+  }
+};
+
+// The immutable model.
+struct PlanarVehicle {
+  double mass_kg = 0, yaw_inertia_kgm2 = 0;
+  double cog_x_m = 0, cog_y_m = 0, cog_height_m = 0;  // CoG relative to the midpoint of the contact centres
+  double gauge_m = 0;
+  double gravity_mps2 = kStandardGravity;
+  double slope_rad = 0, ascent_direction_rad = 0;
+  double rolling_resistance = 0;  // SRR, opposing each track's longitudinal motion
+  LoadTransfer load_transfer = LoadTransfer::QuasiStatic;
+  contact::TrackModuleParams track;  // both tracks alike
+};
+
+// Builds and validates the model (ConfigError naming vehicle./terrain. fields). The vehicle must give
+// yaw_radius_of_gyration_m > 0.
+PlanarVehicle make_planar_vehicle(const Vehicle& vehicle, const Terrain& terrain, const Slope& slope,
+                                  LoadTransfer load_transfer, contact::FrictionLaw law, double regularisation_speed_mps);
+
+// Hull state: CoG position and heading in ground axes, velocities in body axes.
+struct HullState {
+  double x_m = 0, y_m = 0, heading_rad = 0;
+  double u_mps = 0, v_mps = 0, yaw_rate_radps = 0;
+};
+inline constexpr std::size_t kHullStates = 6;
+
+// Everything the hull equations produce at one instant.
+struct HullEvaluation {
+  double ax_mps2 = 0, ay_mps2 = 0;  // CoG acceleration in body axes (inertial)
+  double yaw_acceleration_radps2 = 0;
+  double du_dt = 0, dv_dt = 0;      // body-velocity derivatives
+  contact::TrackForces left, right;
+  double rolling_resistance_left_N = 0, rolling_resistance_right_N = 0;  // opposing each track's motion
+  double load_left_N = 0, load_right_N = 0;  // normal load per track
+  double load_centre_x_m = 0;                // resultant of each track's load, from its contact centre, + forward
+  int load_iterations = 0;                   // fixed-point iterations of the quasi-static transfer
+  bool track_unloaded = false;               // one track's load reached zero (tip-over onset)
+};
+
+// Hull equations for belt speeds (left, right). `wheels_left/right` (size n, optional) get per-wheel
+// forces.
+HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveline::SidePair belt_speeds_mps,
+                             contact::WheelForce* wheels_left = nullptr, contact::WheelForce* wheels_right = nullptr);
+
+// The longitudinal ground forces each drive wheel must react: friction F_L plus rolling resistance.
+inline driveline::SidePair drive_forces(const HullEvaluation& e) {
+  return {e.left.longitudinal_N + e.rolling_resistance_left_N, e.right.longitudinal_N + e.rolling_resistance_right_N};
+}
+
+// Positions of the two contact centres relative to the CoG in body axes.
+struct TrackPlacement {
+  double x_m, y_left_m, y_right_m;
+};
+TrackPlacement track_placement(const PlanarVehicle& m);
+
+// Kinetic energy of the hull (translation + yaw) and its momenta in ground axes.
+double hull_kinetic_energy(const PlanarVehicle& m, const HullState& s);
+std::array<double, 3> hull_momentum(const PlanarVehicle& m, const HullState& s);  // px, py, Lz about origin
+
+}  // namespace trackdyn::dynamics

@@ -1,0 +1,131 @@
+#pragma once
+// Transient scenario files: vehicle + terrain + slope + contact options + drive + integrator + output,
+// one schema. `trackdyn run SCENARIO.yaml` reads one of these. Paths inside are relative to the file.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "trackdyn/driveline/drive.hpp"
+#include "trackdyn/dynamics/planar_vehicle.hpp"
+#include "trackdyn/dynamics/simulation.hpp"
+
+namespace trackdyn::dynamics {
+
+struct InitialConditions {
+  double speed_mps = 0.0;  // straight running, belts at the same speed
+  double heading_deg = 0.0;
+  double x_m = 0.0, y_m = 0.0;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("speed_mps", speed_mps, {.unit = "m/s", .doc = "initial forward speed (straight running, no slip)"});
+    v.field("heading_deg", heading_deg, {.unit = "deg", .doc = "initial heading from the ground X axis"});
+    v.field("x_m", x_m, {.unit = "m", .doc = "initial CoG X"});
+    v.field("y_m", y_m, {.unit = "m", .doc = "initial CoG Y"});
+  }
+};
+
+struct ContactOptions {
+  contact::FrictionLaw law = contact::FrictionLaw::LinearSaturated;
+  double regularisation_speed_mps = 0.01;
+
+  template <class V>
+  void visit(V& v) {
+    v.choice("friction_law", law,
+             {{"linear_saturated", contact::FrictionLaw::LinearSaturated}, {"smooth", contact::FrictionLaw::Smooth}},
+             {.doc = "utilised friction vs sliding speed (seed 000 Fig. 4.1): linear up to the regularisation speed, "
+                     "or smooth |v|/sqrt(|v|^2+v_reg^2)"});
+    v.field("regularisation_speed_mps", regularisation_speed_mps,
+            {.unit = "m/s", .doc = "sliding speed below which friction is regularised", .min = 0.0, .min_open = true});
+  }
+};
+
+// Gerbert & Olsson's procedure: the engine torque and the stationary brake torque Mbs come from the
+// stationary circle with the drum locked at this speed; the run then uses Mm and Mb = kb Mbs.
+struct StationaryCalibration {
+  double speed_mps = 4.0;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("speed_mps", speed_mps, {.unit = "m/s", .doc = "CoG speed of the stationary circle (brake locked)",
+                                     .min = 0.0, .min_open = true});
+  }
+};
+
+struct OutputOptions {
+  double interval_s = 0.01;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("interval_s", interval_s, {.unit = "s", .doc = "time between output rows (0: events and end only)", .min = 0.0});
+  }
+};
+
+struct Scenario {
+  std::string name, description;
+  std::string vehicle_file, terrain_file;  // relative to the scenario file
+  double duration_s = 10.0;
+  InitialConditions initial;
+  Slope slope;
+  LoadTransfer load_transfer = LoadTransfer::QuasiStatic;
+  ContactOptions contact;
+  driveline::DriveConfig drive;
+  std::optional<StationaryCalibration> stationary_calibration;
+  IntegratorOptions integrator;
+  StabilityOptions stability;
+  OutputOptions output;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("name", name, {.doc = "display name"});
+    v.field("description", description, {.doc = "what the scenario shows"});
+    v.field("vehicle", vehicle_file, {.doc = "vehicle YAML, relative to this file", .required = true});
+    v.field("terrain", terrain_file, {.doc = "terrain YAML, relative to this file", .required = true});
+    v.field("duration_s", duration_s, {.unit = "s", .doc = "simulated time", .min = 0.0, .max = 1e6, .min_open = true});
+    v.group("initial", initial, "initial conditions");
+    v.group("slope", slope, "inclined ground plane");
+    v.choice("load_transfer", load_transfer, {{"none", LoadTransfer::None}, {"quasi_static", LoadTransfer::QuasiStatic}},
+             {.doc = "none: static loads; quasi_static: inertia forces through the CoG height"});
+    v.group("contact", contact, "track-ground friction options");
+    v.group("drive", drive, "drive input / steering transmission");
+    v.optional_group("stationary_calibration", stationary_calibration,
+                     "derive the Cletrac engine and brake torques from the stationary circle");
+    v.group("integrator", integrator, "time integration");
+    v.group("stability", stability, "instability verdict");
+    v.group("output", output, "time-series output");
+  }
+};
+
+// A scenario with everything loaded and built.
+struct PreparedRun {
+  Scenario scenario;
+  std::string scenario_file;
+  Vehicle vehicle;
+  Terrain terrain;
+  PlanarVehicle model;
+  std::unique_ptr<driveline::DriveModel> drive;
+  SimulationOptions options;
+  nlohmann::json calibration;  // what stationary_calibration computed (empty otherwise)
+};
+
+// Loads, applies `key=value` overrides (scenario paths, e.g. drive.cletrac.brake_factor=1.4), validates
+// and builds. ConfigError names the file and field.
+PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std::string>& overrides = {});
+
+// Stationary circular motion: belt speeds in the ratio `speed_ratio` (outer/inner, inner = `left_inner`
+// side) adjusted so that the CoG speed settles at `speed_mps`.
+struct StationaryCircle {
+  bool converged = false;
+  double belt_inner_mps = 0, belt_outer_mps = 0;
+  double yaw_rate_radps = 0, radius_m = 0, side_slip_rad = 0, speed_mps = 0;
+  double force_inner_N = 0, force_outer_N = 0;  // longitudinal forces the drive wheels react
+  double lateral_acceleration_mps2 = 0;
+  int iterations = 0;
+};
+StationaryCircle stationary_circle(const PlanarVehicle& model, double speed_mps, double speed_ratio, bool left_inner,
+                                   const IntegratorOptions& integrator, double settle_time_s = 20.0);
+
+}  // namespace trackdyn::dynamics

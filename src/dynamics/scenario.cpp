@@ -1,0 +1,136 @@
+#include "trackdyn/dynamics/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "trackdyn/driveline/cletrac.hpp"
+#include "trackdyn/driveline/prescribed.hpp"
+#include "trackdyn/io/yaml.hpp"
+
+namespace trackdyn::dynamics {
+
+namespace fs = std::filesystem;
+
+StationaryCircle stationary_circle(const PlanarVehicle& model, double speed_mps, double ratio, bool left_inner,
+                                   const IntegratorOptions& integrator, double settle_time_s) {
+  StationaryCircle out;
+  double mean = speed_mps;  // mean belt speed; adjusted until the CoG speed is speed_mps
+  HullState start;
+  start.u_mps = speed_mps;
+  SimulationOptions o;
+  o.duration_s = settle_time_s;
+  o.output_interval_s = 0.0;
+  o.integrator = integrator;
+  o.stability.max_side_slip_deg = 179.0;
+  for (int it = 1; it <= 12; ++it) {
+    out.belt_inner_mps = 2.0 * mean / (1.0 + ratio);
+    out.belt_outer_mps = ratio * out.belt_inner_mps;
+    driveline::PrescribedSpeedsParams p;
+    p.left_belt_speed_mps = driveline::Schedule::constant(left_inner ? out.belt_inner_mps : out.belt_outer_mps);
+    p.right_belt_speed_mps = driveline::Schedule::constant(left_inner ? out.belt_outer_mps : out.belt_inner_mps);
+    const driveline::PrescribedSpeedsDrive drive(p, model.track.drive_wheel_radius_m);
+    o.initial = start;
+    const auto res = simulate(model, drive, o);
+    if (res.status == SimStatus::IntegratorFailed) return out;
+    const HullState& h = res.final_hull;
+    const double speed = std::hypot(h.u_mps, h.v_mps);
+    const auto e = evaluate_hull(model, h, {p.left_belt_speed_mps.value(0), p.right_belt_speed_mps.value(0)});
+    const auto f = drive_forces(e);
+    out.iterations = it;
+    out.speed_mps = speed;
+    out.yaw_rate_radps = h.yaw_rate_radps;
+    out.radius_m = speed / std::abs(h.yaw_rate_radps);
+    out.side_slip_rad = std::atan2(h.v_mps, h.u_mps);
+    out.force_inner_N = left_inner ? f.left : f.right;
+    out.force_outer_N = left_inner ? f.right : f.left;
+    out.lateral_acceleration_mps2 = speed * h.yaw_rate_radps;
+    const bool steady = std::abs(e.du_dt) + std::abs(e.dv_dt) < 1e-7 && std::abs(e.yaw_acceleration_radps2) < 1e-7;
+    if (steady && std::abs(speed / speed_mps - 1.0) < 1e-9) {
+      out.converged = true;
+      return out;
+    }
+    if (!(speed > 0.0)) return out;
+    mean *= speed_mps / speed;
+    start = h;  // continue from the last state: shorter settling
+    start.x_m = start.y_m = 0.0;
+    o.duration_s = 0.5 * settle_time_s;
+  }
+  return out;
+}
+
+namespace {
+std::string resolve(const std::string& scenario_file, const std::string& rel) {
+  const fs::path p(rel);
+  return p.is_absolute() ? rel : (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
+}
+}  // namespace
+
+PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std::string>& overrides) {
+  PreparedRun r;
+  r.scenario_file = scenario_file;
+  r.scenario = io::load_yaml_file<Scenario>(scenario_file, overrides);
+  const Scenario& s = r.scenario;
+  const std::string vehicle_file = resolve(scenario_file, s.vehicle_file);
+  const std::string terrain_file = resolve(scenario_file, s.terrain_file);
+  r.vehicle = load_vehicle(vehicle_file);
+  r.terrain = load_terrain(terrain_file);
+  try {
+    r.model = make_planar_vehicle(r.vehicle, r.terrain, s.slope, s.load_transfer, s.contact.law,
+                                  s.contact.regularisation_speed_mps);
+  } catch (const ConfigError& e) {
+    const bool veh = e.field().rfind("vehicle.", 0) == 0, ter = e.field().rfind("terrain.", 0) == 0;
+    throw e.with_file(veh ? vehicle_file : ter ? terrain_file : scenario_file);
+  }
+
+  driveline::DriveConfig drive = s.drive;
+  if (s.stationary_calibration) {
+    if (drive.type != driveline::DriveType::Cletrac || !drive.cletrac)
+      throw ConfigError(scenario_file, "stationary_calibration", "needs drive.type: cletrac");
+    const driveline::CletracDrive probe(*drive.cletrac, r.model.track.drive_wheel_radius_m);
+    const double U = probe.locked_speed_ratio();
+    const bool left_inner = drive.cletrac->turn == driveline::TurnSide::Left;
+    const auto circle = stationary_circle(r.model, s.stationary_calibration->speed_mps, U, left_inner, s.integrator);
+    if (!circle.converged)
+      throw ConfigError(scenario_file, "stationary_calibration.speed_mps",
+                        fmt::format("no stationary circle found at {} m/s (the vehicle does not settle)",
+                                    s.stationary_calibration->speed_mps));
+    const auto st = probe.stationary_torques(circle.force_inner_N, circle.force_outer_N);
+    drive.cletrac->engine_torque_Nm = driveline::Schedule::constant(st.engine_torque_Nm);
+    drive.cletrac->brake_torque_Nm = driveline::Schedule::constant(st.brake_torque_Nm);
+    r.calibration = {{"speed_mps", circle.speed_mps},
+                     {"speed_ratio", U},
+                     {"belt_speed_inner_mps", circle.belt_inner_mps},
+                     {"belt_speed_outer_mps", circle.belt_outer_mps},
+                     {"yaw_rate_radps", circle.yaw_rate_radps},
+                     {"radius_m", circle.radius_m},
+                     {"side_slip_deg", circle.side_slip_rad * 180.0 / std::numbers::pi},
+                     {"lateral_acceleration_mps2", circle.lateral_acceleration_mps2},
+                     {"track_force_inner_N", circle.force_inner_N},
+                     {"track_force_outer_N", circle.force_outer_N},
+                     {"wheel_torque_inner_Nm", st.inner_wheel_torque_Nm},
+                     {"wheel_torque_outer_Nm", st.outer_wheel_torque_Nm},
+                     {"stationary_brake_torque_Nm", st.brake_torque_Nm},
+                     {"engine_torque_Nm", st.engine_torque_Nm},
+                     {"brake_torque_applied_Nm", drive.cletrac->brake_factor * st.brake_torque_Nm},
+                     {"iterations", circle.iterations}};
+  }
+  try {
+    r.drive = driveline::make_drive(drive, r.vehicle.track.sprocket_radius_m);
+  } catch (const ConfigError& e) {
+    throw ConfigError(scenario_file, "drive." + e.field(), e.problem());
+  }
+  r.options.duration_s = s.duration_s;
+  r.options.output_interval_s = s.output.interval_s;
+  r.options.initial.x_m = s.initial.x_m;
+  r.options.initial.y_m = s.initial.y_m;
+  r.options.initial.heading_rad = s.initial.heading_deg * std::numbers::pi / 180.0;
+  r.options.initial.u_mps = s.initial.speed_mps;
+  r.options.integrator = s.integrator;
+  r.options.stability = s.stability;
+  return r;
+}
+
+}  // namespace trackdyn::dynamics
