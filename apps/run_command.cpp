@@ -197,3 +197,69 @@ void add_run_commands(CLI::App& app, int& exit_code) {
 }
 
 }  // namespace trackdyn::cli
+
+namespace trackdyn::cli {
+namespace {
+struct StudyOptions {
+  std::string scenario, out_dir, steps = "0.1,0.03,0.01,0.003,0.001,0.0003,0.0001";
+  std::vector<std::string> sets;
+  bool plot = false;
+};
+
+// Fixed-step RK4 at each step size, plus the adaptive reference: yaw rate at the first drive event
+// (full braking) and CPU time, as in seed 000 Figs. 6.6 and 6.7.
+int run_timestep_study(const StudyOptions& o) {
+  const auto steps = parse_values(o.steps, "--steps");
+  auto prep = dynamics::prepare_run(o.scenario, o.sets);
+  std::unique_ptr<OutputDir> out;
+  if (!o.out_dir.empty()) out = std::make_unique<OutputDir>(o.out_dir);
+  else if (o.plot) throw UsageError("--plot needs --out DIR");
+  fmt::memory_buffer csv;
+  fmt::format_to(std::back_inserter(csv), "method,step_s,event_time_s,yaw_rate_at_event_radps,cpu_s,steps,rhs_evaluations,status\n");
+  fmt::print("{:>10} {:>12} {:>14} {:>18} {:>10} {:>9}\n", "method", "step [s]", "event t [s]", "yaw rate [rad/s]",
+             "CPU [ms]", "steps");
+  auto one = [&](const char* method, double dt, dynamics::SimulationOptions opt) {
+    opt.output_interval_s = 0.0;
+    const double c0 = cpu_seconds();
+    const auto res = dynamics::simulate(prep.model, *prep.drive, opt);
+    const double cpu = cpu_seconds() - c0;
+    const bool has = !res.events.empty();
+    const double te = has ? res.events.front().t : std::nan(""), yr = has ? res.events.front().hull.yaw_rate_radps : std::nan("");
+    fmt::format_to(std::back_inserter(csv), "{},{},{},{},{:.6g},{},{},{}\n", method, dt, has ? fmt::format("{:.9g}", te) : "",
+                   has ? fmt::format("{:.9g}", yr) : "", cpu, res.steps, res.rhs_evaluations, dynamics::to_string(res.status));
+    fmt::print("{:>10} {:>12.6g} {:>14.6f} {:>18.6f} {:>10.3f} {:>9}  {}\n", method, dt, te, yr, 1e3 * cpu, res.steps,
+               has ? "" : "(no event)");
+  };
+  auto reference = prep.options;
+  reference.integrator.method = dynamics::IntegrationMethod::Dopri5;
+  reference.integrator.relative_tolerance = 1e-10;
+  reference.integrator.absolute_tolerance = 1e-12;
+  one("dopri5", 0.0, reference);
+  for (double dt : steps) {
+    auto opt = prep.options;
+    opt.integrator.method = dynamics::IntegrationMethod::FixedRk4;
+    opt.integrator.fixed_step_s = dt;
+    one("fixed_rk4", dt, opt);
+  }
+  if (out) {
+    out->write("timestep_study.csv", fmt::to_string(csv));
+    if (o.plot && run_python_script("plot_timestep.py", {o.out_dir}) != 0) return kPlotFailed;
+  }
+  return kOk;
+}
+}  // namespace
+
+void add_study_commands(CLI::App& app, int& exit_code) {
+  auto* study = app.add_subcommand("study", "parameter studies");
+  study->require_subcommand(1);
+  auto o = std::make_shared<StudyOptions>();
+  auto* ts = study->add_subcommand("timestep", "fixed-step convergence of the yaw rate at the first drive event (seed 000 Figs. 6.6-6.7)");
+  ts->add_option("scenario", o->scenario, "scenario YAML file")->required();
+  ts->add_option("--steps", o->steps, "fixed step sizes in s (list)");
+  ts->add_option("--set", o->sets, "override a scenario parameter");
+  ts->add_option("--out", o->out_dir, "write timestep_study.csv here");
+  ts->add_flag("--plot", o->plot, "also write PNG plots (needs --out)");
+  ts->callback([o, &exit_code] { exit_code = run_timestep_study(*o); });
+}
+
+}  // namespace trackdyn::cli

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   int exit_code = kOk;
   add_steady_command(app, exit_code);
   add_run_commands(app, exit_code);
+  add_study_commands(app, exit_code);
   add_schema_command(app);
   try {
     app.parse(argc, argv);

@@ -71,18 +71,25 @@ std::string resolve(const std::string& scenario_file, const std::string& rel) {
 PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std::string>& overrides) {
   PreparedRun r;
   r.scenario_file = scenario_file;
-  r.scenario = io::load_yaml_file<Scenario>(scenario_file, overrides);
+  // vehicle.<path>=v and terrain.<path>=v go to those files' structs, everything else to the scenario.
+  std::vector<std::string> own, veh, ter;
+  for (const auto& kv : overrides) {
+    if (kv.rfind("vehicle.", 0) == 0) veh.push_back(kv.substr(8));
+    else if (kv.rfind("terrain.", 0) == 0) ter.push_back(kv.substr(8));
+    else own.push_back(kv);
+  }
+  r.scenario = io::load_yaml_file<Scenario>(scenario_file, own);
   const Scenario& s = r.scenario;
   const std::string vehicle_file = resolve(scenario_file, s.vehicle_file);
   const std::string terrain_file = resolve(scenario_file, s.terrain_file);
-  r.vehicle = load_vehicle(vehicle_file);
-  r.terrain = load_terrain(terrain_file);
+  r.vehicle = load_vehicle(vehicle_file, veh);
+  r.terrain = load_terrain(terrain_file, ter);
   try {
     r.model = make_planar_vehicle(r.vehicle, r.terrain, s.slope, s.load_transfer, s.contact.law,
                                   s.contact.regularisation_speed_mps);
   } catch (const ConfigError& e) {
-    const bool veh = e.field().rfind("vehicle.", 0) == 0, ter = e.field().rfind("terrain.", 0) == 0;
-    throw e.with_file(veh ? vehicle_file : ter ? terrain_file : scenario_file);
+    const bool in_vehicle = e.field().rfind("vehicle.", 0) == 0, in_terrain = e.field().rfind("terrain.", 0) == 0;
+    throw e.with_file(in_vehicle ? vehicle_file : in_terrain ? terrain_file : scenario_file);
   }
 
   driveline::DriveConfig drive = s.drive;
@@ -92,7 +99,8 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
     const driveline::CletracDrive probe(*drive.cletrac, r.model.track.drive_wheel_radius_m);
     const double U = probe.locked_speed_ratio();
     const bool left_inner = drive.cletrac->turn == driveline::TurnSide::Left;
-    const auto circle = stationary_circle(r.model, s.stationary_calibration->speed_mps, U, left_inner, s.integrator);
+    // Always the adaptive integrator: a coarse fixed step under study must not change the inputs.
+    const auto circle = stationary_circle(r.model, s.stationary_calibration->speed_mps, U, left_inner, IntegratorOptions{});
     if (!circle.converged)
       throw ConfigError(scenario_file, "stationary_calibration.speed_mps",
                         fmt::format("no stationary circle found at {} m/s (the vehicle does not settle)",

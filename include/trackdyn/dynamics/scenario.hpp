@@ -111,8 +111,9 @@ struct PreparedRun {
   nlohmann::json calibration;  // what stationary_calibration computed (empty otherwise)
 };
 
-// Loads, applies `key=value` overrides (scenario paths, e.g. drive.cletrac.brake_factor=1.4), validates
-// and builds. ConfigError names the file and field.
+// Loads, applies `key=value` overrides (scenario paths, e.g. drive.cletrac.brake_factor=1.4; or
+// vehicle.<path> / terrain.<path> for the referenced files), validates and builds. ConfigError names the
+// file and field.
 PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std::string>& overrides = {});
 
 // Stationary circular motion: belt speeds in the ratio `speed_ratio` (outer/inner, inner = `left_inner`

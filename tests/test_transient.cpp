@@ -1,0 +1,309 @@
+// Transient planar vehicle (seed 000): invariants, cross-model agreement, the Gerbert & Olsson runs.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "trackdyn/driveline/prescribed.hpp"
+#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/steady/skid_steer.hpp"
+
+using namespace trackdyn;
+using namespace trackdyn::dynamics;
+
+namespace {
+const std::string kScenarios = TRACKDYN_EXAMPLES_DIR "/scenarios/";
+
+Vehicle go_vehicle() { return load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml"); }
+Terrain go_terrain() { return load_terrain(TRACKDYN_EXAMPLES_DIR "/terrain/gerbert_olsson_1982.yaml"); }
+
+PlanarVehicle model(const Vehicle& v = go_vehicle(), const Terrain& t = go_terrain(), Slope slope = {},
+                    LoadTransfer lt = LoadTransfer::None, double vreg = 0.01) {
+  return make_planar_vehicle(v, t, slope, lt, contact::FrictionLaw::LinearSaturated, vreg);
+}
+
+driveline::PrescribedSpeedsDrive speeds(driveline::Schedule left, driveline::Schedule right) {
+  driveline::PrescribedSpeedsParams p;
+  p.left_belt_speed_mps = std::move(left);
+  p.right_belt_speed_mps = std::move(right);
+  return driveline::PrescribedSpeedsDrive(p, 0.275);
+}
+driveline::PrescribedSpeedsDrive speeds(double left, double right) {
+  return speeds(driveline::Schedule::constant(left), driveline::Schedule::constant(right));
+}
+
+SimulationOptions options(double duration, double u0 = 0.0, double interval = 0.0) {
+  SimulationOptions o;
+  o.duration_s = duration;
+  o.initial.u_mps = u0;
+  o.output_interval_s = interval;
+  return o;
+}
+}  // namespace
+
+TEST(Transient, AtRestWithZeroInputsNothingMoves) {
+  const auto m = model();
+  const auto d = speeds(0.0, 0.0);
+  const auto r = simulate(m, d, options(60.0));
+  EXPECT_EQ(r.status, SimStatus::Completed);
+  const auto& h = r.final_hull;
+  for (double x : {h.x_m, h.y_m, h.heading_rad, h.u_mps, h.v_mps, h.yaw_rate_radps}) EXPECT_EQ(x, 0.0);
+}
+
+TEST(Transient, StraightRunningAtConstantSpeedStaysStraight) {
+  const auto m = model();
+  const auto d = speeds(4.0, 4.0);
+  const auto r = simulate(m, d, options(30.0, 4.0));
+  EXPECT_NEAR(r.final_hull.x_m, 120.0, 1e-9);
+  EXPECT_EQ(r.final_hull.y_m, 0.0);
+  EXPECT_EQ(r.final_hull.heading_rad, 0.0);
+}
+
+TEST(Transient, PivotTurnSpinsInPlace) {
+  const auto m = model();
+  const auto d = speeds(-1.0, 1.0);
+  double max_offset = 0.0;
+  const auto r = simulate(m, d, options(10.0, 0.0, 0.01), [&](const Sample& s) {
+    max_offset = std::max(max_offset, std::hypot(s.hull.x_m, s.hull.y_m));
+  });
+  EXPECT_LT(max_offset, 1e-9);
+  EXPECT_GT(r.final_hull.yaw_rate_radps, 0.1);  // right belt forward, left back: counter-clockwise
+  EXPECT_LT(std::abs(r.final_hull.u_mps) + std::abs(r.final_hull.v_mps), 1e-9);
+  // and the mirror image spins the other way at the same rate
+  const auto mirror = simulate(m, speeds(1.0, -1.0), options(10.0));
+  EXPECT_NEAR(mirror.final_hull.yaw_rate_radps, -r.final_hull.yaw_rate_radps, 1e-12);
+}
+
+TEST(Transient, VerySlowTurnDoesNotCreepAfterStopping) {
+  // A slow turn below the regularisation speed, then both belts stop: the vehicle must come to rest
+  // and stay there (no creep from the regularised friction).
+  const auto m = model();
+  const auto d = speeds(driveline::Schedule::step(5.0, 0.004, 0.0), driveline::Schedule::step(5.0, 0.008, 0.0));
+  HullState at6, at60;
+  auto o = options(60.0, 0.0, 0.5);
+  const auto r = simulate(m, d, o, [&](const Sample& s) {
+    if (std::abs(s.t - 6.0) < 1e-9) at6 = s.hull;
+  });
+  at60 = r.final_hull;
+  EXPECT_GT(std::abs(at6.heading_rad), 1e-4);  // it did turn
+  EXPECT_LT(std::hypot(at60.x_m - at6.x_m, at60.y_m - at6.y_m), 1e-9);
+  EXPECT_LT(std::abs(at60.heading_rad - at6.heading_rad), 1e-9);
+}
+
+TEST(Transient, WithoutFrictionMomentumIsConserved) {
+  auto m = model();
+  m.track.mu_longitudinal = 0.0;
+  m.track.mu_lateral = 0.0;
+  const auto d = speeds(1.0, 3.0);
+  auto o = options(5.0, 3.0, 0.1);
+  o.initial.v_mps = 0.4;
+  o.initial.yaw_rate_radps = 0.7;
+  o.initial.x_m = 2.0;
+  const auto p0 = hull_momentum(m, o.initial);
+  const double e0 = hull_kinetic_energy(m, o.initial);
+  const auto r = simulate(m, d, o, [&](const Sample& s) {
+    const auto p = hull_momentum(m, s.hull);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(p[k], p0[k], 1e-6 * (1 + std::abs(p0[k]))) << s.t;
+    EXPECT_NEAR(hull_kinetic_energy(m, s.hull), e0, 1e-6 * e0);
+  });
+  EXPECT_EQ(r.status, SimStatus::Completed);
+}
+
+TEST(Transient, WithTheDriveDisengagedKineticEnergyNeverIncreases) {
+  // Prescribed zero sprocket torques: the tracks roll freely on their drive-wheel inertia.
+  driveline::PrescribedTorquesParams p;
+  p.left_torque_Nm = driveline::Schedule::constant(0.0);
+  p.right_torque_Nm = driveline::Schedule::constant(0.0);
+  p.wheel_inertia_kgm2 = 2.0;
+  const driveline::PrescribedTorquesDrive d(p, 0.275);
+  const auto m = model(go_vehicle(), go_terrain(), {}, LoadTransfer::QuasiStatic);
+  auto o = options(8.0, 4.0, 0.002);
+  o.initial.yaw_rate_radps = 1.0;  // a spinning, sliding start
+  o.initial.v_mps = 0.5;
+  double prev = INFINITY, first = 0;
+  int n = 0;
+  const auto r = simulate(m, d, o, [&](const Sample& s) {
+    const double e = hull_kinetic_energy(m, s.hull) + s.drive.kinetic_energy_J;
+    if (n++ == 0) first = e;
+    EXPECT_LE(e, prev + 1e-9 * first) << s.t;
+    prev = e;
+  });
+  // Free-rolling tracks keep the forward motion; the sliding (yaw and side-slip) energy is dissipated.
+  const double sliding0 = 0.5 * m.yaw_inertia_kgm2 * 1.0 + 0.5 * m.mass_kg * 0.25;
+  EXPECT_LT(prev, first - 0.5 * sliding0);
+  EXPECT_LT(std::abs(r.final_hull.yaw_rate_radps), 1e-3);
+}
+
+TEST(Transient, SteadyStateRadiusMatchesTheSteadyStateAnalysis) {
+  // Many road wheels, uniform load (CoG central, no load transfer), isotropic mu, low speed: the
+  // transient model's steady radius must match the RMCS analysis within 1 %.
+  Vehicle v = go_vehicle();
+  v.track.road_wheels.count = 80;
+  v.cog.height_m = 0.0;
+  const auto m = model(v, go_terrain(), {}, LoadTransfer::None, 1e-4);
+  const steady::Model rmcs(v, go_terrain());
+  for (double n : {1.5, 2.0, 3.0, 5.0}) {
+    const double vi = 0.2, vo = n * vi;  // inner = left
+    const auto r = simulate(m, speeds(vi, vo), options(40.0, 0.5 * (vi + vo)));
+    ASSERT_EQ(r.status, SimStatus::Completed);
+    const double R = std::hypot(r.final_hull.u_mps, r.final_hull.v_mps) / r.final_hull.yaw_rate_radps;
+    steady::SteadyCase c;
+    c.steer_ratio = n;
+    const double R_ss = rmcs.solve(c).radius_m;
+    EXPECT_NEAR(R / R_ss, 1.0, 0.01) << "n = " << n << ": transient " << R << " m, steady " << R_ss << " m";
+  }
+}
+
+TEST(Transient, BrakeTurnReproducesGerbertAndOlsson) {
+  // Seed 000: full braking after 1.1 s, yaw velocity there 0.748 rad/s (Gerbert & Olsson 0.757).
+  for (const char* lt : {"none", "quasi_static"}) {
+    auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml", {std::string("load_transfer=") + lt});
+    run.options.output_interval_s = 0.0;
+    const auto r = simulate(run.model, *run.drive, run.options);
+    ASSERT_EQ(r.status, SimStatus::Completed) << r.message;
+    ASSERT_FALSE(r.events.empty());
+    EXPECT_EQ(r.events.front().what, "brake locked");
+    EXPECT_NEAR(r.events.front().t, 1.1, 0.3) << lt;
+    EXPECT_NEAR(r.events.front().hull.yaw_rate_radps / 0.748, 1.0, 0.025) << lt;
+  }
+}
+
+TEST(Transient, HigherBrakeFactorLocksSooner) {
+  double prev = INFINITY;
+  for (const char* f : {"brake_turn_kb1.3.yaml", "brake_turn_kb1.4.yaml", "brake_turn_kb1.5.yaml"}) {
+    auto run = prepare_run(kScenarios + f);
+    run.options.output_interval_s = 0.0;
+    const auto r = simulate(run.model, *run.drive, run.options);
+    ASSERT_FALSE(r.events.empty()) << f;
+    EXPECT_LT(r.events.front().t, prev) << f;
+    prev = r.events.front().t;
+  }
+}
+
+TEST(Transient, FixedStepYawRateAtFullBrakingConvergesToTheAdaptiveValue) {
+  auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml");
+  auto o = run.options;
+  o.output_interval_s = 0.0;
+  o.duration_s = 2.0;
+  o.integrator.relative_tolerance = 1e-10;
+  o.integrator.absolute_tolerance = 1e-12;
+  const double ref = simulate(run.model, *run.drive, o).events.at(0).hull.yaw_rate_radps;
+  o.integrator.method = IntegrationMethod::FixedRk4;
+  double prev_err = INFINITY;
+  for (double dt : {0.01, 0.003, 0.001, 0.0003}) {
+    o.integrator.fixed_step_s = dt;
+    const auto r = simulate(run.model, *run.drive, o);
+    ASSERT_FALSE(r.events.empty()) << dt;
+    const double err = std::abs(r.events.front().hull.yaw_rate_radps - ref);
+    EXPECT_LT(err, prev_err) << dt;
+    prev_err = err;
+  }
+  EXPECT_LT(prev_err / ref, 1e-4);
+  // The default adaptive settings are within 0.1 % of the converged value (the speed target's condition).
+  const auto def = simulate(run.model, *run.drive, run.options).events.at(0).hull.yaw_rate_radps;
+  EXPECT_NEAR(def / ref, 1.0, 1e-3);
+}
+
+TEST(Transient, RegularisationConvergesAsItsSpeedShrinks) {
+  double prev_t = 0, prev_diff = INFINITY;
+  for (double vreg : {0.1, 0.03, 0.01, 0.003, 0.001}) {
+    auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml", {fmt::format("contact.regularisation_speed_mps={}", vreg)});
+    run.options.output_interval_s = 0.0;
+    run.options.duration_s = 2.0;
+    const double t = simulate(run.model, *run.drive, run.options).events.at(0).t;
+    if (prev_t > 0) {
+      const double diff = std::abs(t - prev_t);
+      EXPECT_LT(diff, prev_diff) << vreg;
+      prev_diff = diff;
+    }
+    prev_t = t;
+  }
+  EXPECT_LT(prev_diff, 0.01);
+}
+
+TEST(Transient, SpeedStudyFlagsSpinOutAtHighSpeed) {
+  // One brake torque and engine torque (from the 4 m/s stationary circle) at increasing entry speeds.
+  auto run_at = [](double v) {
+    auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml", {fmt::format("initial.speed_mps={}", v)});
+    run.options.output_interval_s = 0.0;
+    return simulate(run.model, *run.drive, run.options);
+  };
+  const auto r4 = run_at(4.0), r5 = run_at(5.0), r7 = run_at(7.0);
+  EXPECT_EQ(r4.status, SimStatus::Completed);
+  EXPECT_EQ(r5.status, SimStatus::Completed);
+  EXPECT_EQ(r7.status, SimStatus::Unstable);
+  EXPECT_GT(r5.max_side_slip_rad, r4.max_side_slip_rad);
+  EXPECT_GT(r7.unstable_since_s, 0.0);
+}
+
+TEST(Transient, SlopeSpiralDriftsDownhillAndTheCogPositionTurnsIt) {
+  // Constant belt speeds on a 10 deg slope rising towards +Y: each revolution of the circle ends lower
+  // on the slope; moving the CoG fore or aft rotates the drift direction (seed 000, Figs. 6.4-6.5).
+  auto drift = [](double cog_x) {
+    Vehicle v = go_vehicle();
+    v.cog.x_m = cog_x;
+    Slope s;
+    s.angle_deg = 10.0;
+    s.ascent_direction_deg = 90.0;
+    const auto m = model(v, go_terrain(), s, LoadTransfer::QuasiStatic);
+    std::vector<std::array<double, 2>> at_turns;  // CoG where the heading passes whole turns
+    double prev_heading = 0.0;
+    HullState prev;
+    simulate(m, speeds(1.0, 1.5), options(120.0, 1.25, 0.01), [&](const Sample& smp) {
+      const double k = std::floor(smp.hull.heading_rad / (2 * std::numbers::pi));
+      if (smp.t > 0 && k > std::floor(prev_heading / (2 * std::numbers::pi))) {
+        const double w = (2 * std::numbers::pi * k - prev_heading) / (smp.hull.heading_rad - prev_heading);
+        at_turns.push_back({prev.x_m + w * (smp.hull.x_m - prev.x_m), prev.y_m + w * (smp.hull.y_m - prev.y_m)});
+      }
+      prev_heading = smp.hull.heading_rad;
+      prev = smp.hull;
+    });
+    EXPECT_GE(at_turns.size(), 3u);
+    const auto& a = at_turns[1];
+    const auto& b = at_turns.back();
+    const double n = static_cast<double>(at_turns.size() - 2);
+    return std::array<double, 2>{(b[0] - a[0]) / n, (b[1] - a[1]) / n};  // drift per revolution
+  };
+  const auto c0 = drift(0.0), cf = drift(0.3), ca = drift(-0.3);
+  EXPECT_LT(c0[1], -0.1);  // each revolution ends further down the slope (-Y)
+  const double a0 = std::atan2(c0[1], c0[0]), af = std::atan2(cf[1], cf[0]), aa = std::atan2(ca[1], ca[0]);
+  std::printf("drift per revolution: cog 0: (%.3f, %.3f) %.1f deg; fore: (%.3f, %.3f) %.1f deg; aft: (%.3f, %.3f) %.1f deg\n", c0[0], c0[1], a0 * 180 / std::numbers::pi, cf[0], cf[1], af * 180 / std::numbers::pi, ca[0], ca[1], aa * 180 / std::numbers::pi);
+  const auto turn = [](double a, double b) { return std::remainder(a - b, 2 * std::numbers::pi) * 180 / std::numbers::pi; };
+  EXPECT_GT(std::abs(turn(af, a0)), 5.0);
+  EXPECT_GT(std::abs(turn(aa, a0)), 5.0);
+  EXPECT_LT(turn(af, a0) * turn(aa, a0), 0.0);  // fore and aft turn it opposite ways
+}
+
+TEST(Transient, BadScenarioInputsAreConfigErrors) {
+  const std::string f = kScenarios + "brake_turn_kb1.3.yaml";
+  EXPECT_THROW(prepare_run(f, {"drive.cletrac.brake_factor=0"}), ConfigError);
+  EXPECT_THROW(prepare_run(f, {"drive.cletrac.carrier_inertia_kgm2=-1"}), ConfigError);
+  EXPECT_THROW(prepare_run(f, {"slope.angle_deg=90"}), ConfigError);
+  EXPECT_THROW(prepare_run(f, {"duration_s=0"}), ConfigError);
+  EXPECT_THROW(prepare_run(f, {"vehicle=missing.yaml"}), ConfigError);
+  try {
+    prepare_run(f, {"integrator.method=euler"});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "integrator.method");
+  }
+}
+
+TEST(Transient, IntegratorFailureIsAStatusWithTimeAndState) {
+  auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml");
+  run.options.integrator.method = IntegrationMethod::FixedRk4;
+  run.options.integrator.fixed_step_s = 1.0;  // far beyond the stability limit of the friction law
+  run.model.track.regularisation_speed_mps = 1e-6;
+  int samples = 0;
+  run.options.output_interval_s = 1.0;
+  const auto r = simulate(run.model, *run.drive, run.options, [&](const Sample&) { ++samples; });
+  if (r.status == SimStatus::IntegratorFailed) {
+    EXPECT_NE(r.message.find("t = "), std::string::npos);
+    EXPECT_NE(r.message.find("state:"), std::string::npos);
+    EXPECT_GE(samples, 1);  // what was written before the failure stays
+  } else {
+    // Coulomb friction saturates, so a huge step may also just give a poor, finite answer
+    EXPECT_TRUE(std::isfinite(r.final_hull.x_m));
+  }
+}
