@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,7 @@ namespace {
 namespace dyn = trackdyn::dynamics;
 
 struct RunOptions {
+  std::vector<std::string> scenarios;
   std::string scenario, out_dir;
   std::vector<std::string> sets;
   bool plot = false, quiet = false;
@@ -185,15 +187,45 @@ int run_scenario(const RunOptions& o) {
 }
 }  // namespace
 
+// Several scenarios: each into OUT/<file stem>/, then comparison plots in OUT. Every scenario is
+// validated before the first one runs, so bad input still writes nothing.
+int run_scenarios(const RunOptions& o) {
+  if (o.scenarios.size() == 1) {
+    RunOptions one = o;
+    one.scenario = o.scenarios.front();
+    return run_scenario(one);
+  }
+  for (const auto& f : o.scenarios) dyn::prepare_run(f, o.sets);
+  int worst = kOk;
+  std::vector<std::string> dirs;
+  for (const auto& f : o.scenarios) {
+    RunOptions one = o;
+    one.scenario = f;
+    if (!o.out_dir.empty()) {
+      one.out_dir = o.out_dir + "/" + std::filesystem::path(f).stem().string();
+      dirs.push_back(one.out_dir);
+    }
+    one.plot = false;
+    worst = std::max(worst, run_scenario(one));
+  }
+  if (o.plot && !o.out_dir.empty()) {
+    dirs.push_back("--compare");
+    dirs.push_back(o.out_dir);
+    if (run_python_script("plot_run.py", dirs) != 0) return kPlotFailed;
+  }
+  return worst;
+}
+
 void add_run_commands(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
-  auto* cmd = app.add_subcommand("run", "run a transient scenario (track module + planar hull + drive)");
-  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
+  auto* cmd = app.add_subcommand("run", "run transient scenarios (track module + planar hull + drive)");
+  cmd->add_option("scenario", o->scenarios, "scenario YAML file(s); several: one sub-folder each plus comparison plots")
+      ->required();
   cmd->add_option("--set", o->sets, "override a scenario parameter, e.g. drive.cletrac.brake_factor=1.4");
   cmd->add_option("--out", o->out_dir, "write timeseries.csv and summary.json to this folder");
   cmd->add_flag("--plot", o->plot, "also write PNG plots (needs --out)");
   cmd->add_flag("--quiet,-q", o->quiet, "no report on stdout, no progress");
-  cmd->callback([o, &exit_code] { exit_code = run_scenario(*o); });
+  cmd->callback([o, &exit_code] { exit_code = run_scenarios(*o); });
 }
 
 }  // namespace trackdyn::cli
@@ -249,7 +281,33 @@ int run_timestep_study(const StudyOptions& o) {
 }
 }  // namespace
 
+// The stationary circle with the drum locked (seed 000 sec. 6.2, first manoeuvre): track forces,
+// stationary brake torque Mbs and engine torque Mm, the inputs of the brake-turn runs.
+int run_stationary(const std::string& scenario, const std::vector<std::string>& sets, const std::string& out_dir) {
+  const auto prep = dynamics::prepare_run(scenario, sets);
+  if (prep.calibration.is_null())
+    throw ConfigError(scenario, "stationary_calibration", "the scenario has no stationary_calibration group");
+  const auto& c = prep.calibration;
+  fmt::print("stationary circle, brake locked (U = {:.4f}): {}\n", c["speed_ratio"].get<double>(), prep.scenario.name);
+  for (const auto& [k, v] : c.items())
+    if (v.is_number()) fmt::print("  {:<28} {:>14.6g}\n", k, v.get<double>());
+  if (!out_dir.empty()) OutputDir(out_dir).write("stationary.json", nlohmann::json{{"scenario_file", scenario}, {"stationary", c}}.dump(2) + "\n");
+  return kOk;
+}
+
 void add_study_commands(CLI::App& app, int& exit_code) {
+  {
+    struct StationaryOptions {
+      std::string scenario, out;
+      std::vector<std::string> sets;
+    };
+    auto so = std::make_shared<StationaryOptions>();
+    auto* st = app.add_subcommand("stationary", "stationary circle with the steering brake locked: track forces, Mbs, Mm");
+    st->add_option("scenario", so->scenario, "scenario YAML with a stationary_calibration group")->required();
+    st->add_option("--set", so->sets, "override a scenario parameter");
+    st->add_option("--out", so->out, "write stationary.json here");
+    st->callback([so, &exit_code] { exit_code = run_stationary(so->scenario, so->sets, so->out); });
+  }
   auto* study = app.add_subcommand("study", "parameter studies");
   study->require_subcommand(1);
   auto o = std::make_shared<StudyOptions>();
