@@ -9,8 +9,14 @@
 #include <vector>
 
 #include "trackdyn/core/schema.hpp"
+#include "trackdyn/core/terrain.hpp"
+#include "trackdyn/core/vehicle.hpp"
 
 namespace trackdyn::contact {
+
+// Most road wheels one module may have: evaluate() keeps the loads in a stack buffer of this size
+// (no heap allocation); validate() rejects more.
+inline constexpr std::size_t kMaxRoadWheels = 512;
 
 // How utilised friction depends on sliding speed (seed 000, ch. 4 / Fig. 4.1).
 enum class FrictionLaw {
@@ -67,7 +73,12 @@ struct TrackForces {
   double spin_pole_x_m = 0.0, spin_pole_y_m = 0.0;
   LoadStatus load_status = LoadStatus::Linear;
   int regularised_wheels = 0;  // wheels sliding slower than v_reg (regularisation engaged)
+  double wheel_lift_N = 0.0;   // load actually removed from the leading wheel by the wheel-lift term
+                               // (<= |tension_force_N| sin(alpha); less when the wheel lifts off or
+                               // when the centre would otherwise leave the remaining wheels)
 };
+
+const char* to_string(LoadStatus s);
 
 // Normal load per road wheel: linear profile (eq. 3.1 / A.14) with the wheel-lift term, reshaped so
 // that no wheel carries a negative load while the total and its centre stay as given.
@@ -80,5 +91,12 @@ TrackForces evaluate(const TrackModuleParams& p, const TrackKinematics& k, const
 
 // Throws ConfigError naming the field when parameters are invalid (n < 2, unsorted wheels, mu <= 0, ...).
 void validate(const TrackModuleParams& p);
+
+// Parameters for one track of `vehicle` on `terrain`: contact length, road-wheel positions
+// (Track::wheel_positions), mu_L / mu_T, the free-span angles (deg -> rad) and the sprocket radius as
+// the drive-wheel radius. Validated; a ConfigError names the vehicle./terrain. field it comes from.
+TrackModuleParams make_track_module_params(const Vehicle& vehicle, const Terrain& terrain,
+                                           FrictionLaw law = FrictionLaw::LinearSaturated,
+                                           double regularisation_speed_mps = 0.01);
 
 }  // namespace trackdyn::contact

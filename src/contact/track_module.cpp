@@ -1,0 +1,282 @@
+// The seed-000 track module (Thuvesen 1997, ch. 3-4, App. A). Equations: docs/track_module.md.
+#include "trackdyn/contact/track_module.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "trackdyn/core/error.hpp"
+
+namespace trackdyn::contact {
+
+namespace {
+
+constexpr double kPoleYawRate = 1e-12;  // |yaw rate| below which the spin pole is at infinity
+constexpr double kPositionSlack = 1e-9;  // m, as Track::check: wheels may sit on the contact ends
+
+void check_wheel_count(std::size_t n) {
+  if (n < 2 || n > kMaxRoadWheels)
+    throw ConfigError({}, "wheel_x_m",
+                      fmt::format("expected 2 to {} road-wheel positions, got {}", kMaxRoadWheels, n));
+}
+
+struct Range {
+  int lo, hi;
+};
+
+// Linear profile N_i = Gr/m + b (x_i - mean) on wheels [lo, hi] carrying the total Gr (> 0) with its
+// centre at xr. A linear profile is lowest at an end; end wheels that would go negative are unloaded
+// to exactly zero and the profile is refitted on the remaining contiguous wheels (the centre stays
+// inside them, see docs). Every pass but the last drops a wheel, so this ends (also for NaN). Returns the loaded range.
+Range fit_linear(const double* x, int lo, int hi, double Gr, double xr, double* N) {
+  for (;;) {
+    const int m = hi - lo + 1;
+    if (m == 1) {
+      N[lo] = Gr;
+      return {lo, hi};
+    }
+    // One pass over positions shifted by x[lo] (no cancellation: the spread is of the order of the range).
+    const double x0 = x[lo];
+    double s1 = 0.0, s2 = 0.0;
+    for (int i = lo; i <= hi; ++i) {
+      const double d = x[i] - x0;
+      s1 += d;
+      s2 += d * d;
+    }
+    const double mean = x0 + s1 / m;
+    const double S = s2 - s1 * s1 / m;  // sum (x_i - mean)^2 > 0 for distinct positions
+    const double a = Gr / m;
+    const double b = Gr * (xr - mean) / S;
+    if (!(a + b * (x[lo] - mean) >= 0.0)) {
+      while (lo < hi && !(a + b * (x[lo] - mean) >= 0.0)) N[lo++] = 0.0;
+      continue;
+    }
+    if (!(a + b * (x[hi] - mean) >= 0.0)) {
+      while (hi > lo && !(a + b * (x[hi] - mean) >= 0.0)) N[hi--] = 0.0;
+      continue;
+    }
+    for (int i = lo; i <= hi; ++i) N[i] = a + b * (x[i] - mean);
+    return {lo, hi};
+  }
+}
+
+struct Distribution {
+  LoadStatus status = LoadStatus::Linear;
+  double lift_N = 0.0;
+};
+
+Distribution distribute(const TrackModuleParams& p, const TrackLoad& load, double* N) {
+  const double* x = p.wheel_x_m.data();
+  const int n = static_cast<int>(p.wheel_x_m.size());
+  const double G = load.normal_load_N;
+  Distribution out;
+  std::fill(N, N + n, 0.0);
+  if (!(G > 0.0)) return out;  // no contact (also NaN): no load anywhere
+  const double xc = load.load_centre_x_m;
+  if (!(xc >= x[0])) {  // behind the rear wheel (or NaN): all on the rear wheel
+    N[0] = G;
+    out.status = LoadStatus::Clamped;
+    return out;
+  }
+  if (xc > x[n - 1]) {
+    N[n - 1] = G;
+    out.status = LoadStatus::Clamped;
+    return out;
+  }
+  const Range r = fit_linear(x, 0, n - 1, G, xc, N);
+
+  // Wheel lift (eq. 3.2): dG = |F_L| sin(alpha) off the leading wheel, the others refitted linearly
+  // so that total and centre stay. The lead wheel keeps at least the load without which the centre
+  // would leave the remaining wheels (n_min).
+  const double F = load.tension_force_N;
+  const bool front = !(F < 0.0);
+  const double alpha = front ? p.front_track_angle_rad : p.rear_track_angle_rad;
+  if (alpha != 0.0 && F != 0.0 && r.lo < r.hi) {
+    const double dG = std::abs(F) * std::sin(alpha);
+    if (front && r.hi == n - 1 && dG > 0.0) {
+      const int k = r.hi;
+      const double n_min = std::max(0.0, G * (xc - x[k - 1]) / (x[k] - x[k - 1]));
+      const double n_new = std::max(N[k] - dG, n_min);
+      if (n_new < N[k]) {
+        out.lift_N = N[k] - n_new;
+        N[k] = n_new;
+        const double Gr = G - n_new;
+        fit_linear(x, r.lo, k - 1, Gr, (G * xc - n_new * x[k]) / Gr, N);
+      }
+    } else if (!front && r.lo == 0 && dG > 0.0) {
+      const int k = r.lo;
+      const double n_min = std::max(0.0, G * (x[k + 1] - xc) / (x[k + 1] - x[k]));
+      const double n_new = std::max(N[k] - dG, n_min);
+      if (n_new < N[k]) {
+        out.lift_N = N[k] - n_new;
+        N[k] = n_new;
+        const double Gr = G - n_new;
+        fit_linear(x, k + 1, r.hi, Gr, (G * xc - n_new * x[k]) / Gr, N);
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    if (N[i] == 0.0) {
+      out.status = LoadStatus::Reshaped;
+      break;
+    }
+  return out;
+}
+
+// Friction per eq. 3.3 with the ch. 4 regularisation; `Law` selects 1/max(|v|, v_reg) or
+// 1/sqrt(|v|^2 + v_reg^2) as the factor turning the sliding velocity into the utilised fraction.
+template <FrictionLaw Law>
+void friction(const TrackModuleParams& p, const TrackKinematics& k, const double* N, TrackForces& f,
+              WheelForce* wheels) {
+  const double* x = p.wheel_x_m.data();
+  const int n = static_cast<int>(p.wheel_x_m.size());
+  const double sx = k.vx_mps - k.belt_speed_mps;  // eq. 3.4, the same at every pad
+  const double vy = k.vy_mps, w = k.yaw_rate_radps;
+  const double mu_l = p.mu_longitudinal, mu_t = p.mu_lateral;
+  const double v_reg = p.regularisation_speed_mps, v_reg2 = v_reg * v_reg;
+  double fl = 0.0, ft = 0.0, m = 0.0;
+  int regularised = 0;
+  for (int i = 0; i < n; ++i) {
+    const double sy = vy + w * x[i];
+    const double s2 = sx * sx + sy * sy;
+    double d;
+    if constexpr (Law == FrictionLaw::LinearSaturated)
+      d = std::max(std::sqrt(s2), v_reg);
+    else
+      d = std::sqrt(s2 + v_reg2);
+    const double c = d > 0.0 ? N[i] / d : 0.0;  // d > 0 whenever v_reg > 0 (validate)
+    const double fx = -mu_l * c * sx, fy = -mu_t * c * sy;
+    fl += fx;
+    ft += fy;
+    m += x[i] * fy;
+    regularised += (N[i] > 0.0 && s2 < v_reg2) ? 1 : 0;
+    if (wheels) wheels[i] = WheelForce{x[i], N[i], fx, fy, sx, sy};
+  }
+  f.longitudinal_N = fl;
+  f.lateral_N = ft;
+  f.moment_Nm = m;
+  f.regularised_wheels = regularised;
+}
+
+}  // namespace
+
+const char* to_string(LoadStatus s) {
+  switch (s) {
+    case LoadStatus::Linear: return "linear";
+    case LoadStatus::Reshaped: return "reshaped";
+    case LoadStatus::Clamped: return "clamped";
+  }
+  return "unknown";
+}
+
+LoadStatus distribute_normal_load(const TrackModuleParams& p, const TrackLoad& load, double* loads_N) {
+  check_wheel_count(p.wheel_x_m.size());
+  return distribute(p, load, loads_N).status;
+}
+
+TrackForces evaluate(const TrackModuleParams& p, const TrackKinematics& k, const TrackLoad& load,
+                     WheelForce* wheels) {
+  check_wheel_count(p.wheel_x_m.size());
+  std::array<double, kMaxRoadWheels> buffer;  // NOLINT: written by distribute() before any read
+  double* N = buffer.data();
+  const Distribution d = distribute(p, load, N);
+  TrackForces f;
+  f.load_status = d.status;
+  f.wheel_lift_N = d.lift_N;
+  if (p.law == FrictionLaw::Smooth)
+    friction<FrictionLaw::Smooth>(p, k, N, f, wheels);
+  else
+    friction<FrictionLaw::LinearSaturated>(p, k, N, f, wheels);
+  f.drive_torque_Nm = f.longitudinal_N * p.drive_wheel_radius_m;  // eq. 3.17
+  // Spin pole: the sliding field (sx - w y, vy + w x) vanishes at x = -vy/w, y = sx/w.
+  const double w = k.yaw_rate_radps;
+  if (std::abs(w) < kPoleYawRate) {
+    f.spin_pole_at_infinity = true;
+  } else {
+    f.spin_pole_at_infinity = false;
+    f.spin_pole_x_m = -k.vy_mps / w;
+    f.spin_pole_y_m = (k.vx_mps - k.belt_speed_mps) / w;
+  }
+  return f;
+}
+
+void validate(const TrackModuleParams& p) {
+  const auto positive = [](double v, const char* field, const char* what) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw ConfigError({}, field, fmt::format("expected {} > 0, got {:g}", what, v));
+  };
+  positive(p.contact_length_m, "contact_length_m", "a contact length");
+  check_wheel_count(p.wheel_x_m.size());
+  const double half = 0.5 * p.contact_length_m + kPositionSlack;
+  for (std::size_t i = 0; i < p.wheel_x_m.size(); ++i) {
+    const double xi = p.wheel_x_m[i];
+    if (!(std::abs(xi) <= half))
+      throw ConfigError({}, fmt::format("wheel_x_m[{}]", i),
+                        fmt::format("expected a position within +/- contact_length_m/2 = {:g} m, got {:g}",
+                                    0.5 * p.contact_length_m, xi));
+    if (i > 0 && !(xi > p.wheel_x_m[i - 1]))
+      throw ConfigError({}, fmt::format("wheel_x_m[{}]", i),
+                        "expected positions strictly increasing from rear to front");
+  }
+  positive(p.mu_longitudinal, "mu_longitudinal", "a friction coefficient");
+  positive(p.mu_lateral, "mu_lateral", "a friction coefficient");
+  const auto angle = [](double a, const char* field) {
+    if (!(a >= 0.0 && a < 0.5 * std::numbers::pi))
+      throw ConfigError({}, field, fmt::format("expected an angle in [0, 90) deg, got {:g} deg", a * 180.0 / std::numbers::pi));
+  };
+  angle(p.front_track_angle_rad, "front_track_angle_rad");
+  angle(p.rear_track_angle_rad, "rear_track_angle_rad");
+  positive(p.drive_wheel_radius_m, "drive_wheel_radius_m", "a radius");
+  if (p.law != FrictionLaw::LinearSaturated && p.law != FrictionLaw::Smooth)
+    throw ConfigError({}, "law", "expected FrictionLaw::LinearSaturated or FrictionLaw::Smooth");
+  positive(p.regularisation_speed_mps, "regularisation_speed_mps", "a regularisation speed");
+}
+
+TrackModuleParams make_track_module_params(const Vehicle& vehicle, const Terrain& terrain, FrictionLaw law,
+                                           double regularisation_speed_mps) {
+  const auto& t = vehicle.track;
+  constexpr double deg = std::numbers::pi / 180.0;
+  TrackModuleParams p;
+  p.contact_length_m = t.contact_length_m;
+  if (t.road_wheels.positions_m.empty() && (t.road_wheels.count < 2 || t.road_wheels.count > static_cast<int>(kMaxRoadWheels)))
+    throw ConfigError({}, "vehicle.track.road_wheels.count",
+                      fmt::format("expected 2 to {} road wheels, got {}", kMaxRoadWheels, t.road_wheels.count));
+  p.wheel_x_m = t.wheel_positions();
+  p.mu_longitudinal = terrain.mu_longitudinal();
+  p.mu_lateral = terrain.mu_lateral();
+  p.front_track_angle_rad = t.front_track_angle_deg * deg;
+  p.rear_track_angle_rad = t.rear_track_angle_deg * deg;
+  p.drive_wheel_radius_m = t.sprocket_radius_m;
+  p.law = law;
+  p.regularisation_speed_mps = regularisation_speed_mps;
+  try {
+    validate(p);
+  } catch (const ConfigError& e) {
+    // Name the field of the input the value came from.
+    const std::string& f = e.field();
+    std::string mapped = f;
+    if (f.starts_with("wheel_x_m"))
+      mapped = t.road_wheels.positions_m.empty() ? "vehicle.track.road_wheels.count"
+                                                  : "vehicle.track.road_wheels.positions_m" + f.substr(9);
+    else if (f == "contact_length_m")
+      mapped = "vehicle.track.contact_length_m";
+    else if (f == "mu_longitudinal")
+      mapped = "terrain.friction_coefficient";
+    else if (f == "mu_lateral")
+      mapped = "terrain.lateral_friction_coefficient";
+    else if (f == "front_track_angle_rad")
+      mapped = "vehicle.track.front_track_angle_deg";
+    else if (f == "rear_track_angle_rad")
+      mapped = "vehicle.track.rear_track_angle_deg";
+    else if (f == "drive_wheel_radius_m")
+      mapped = "vehicle.track.sprocket_radius_m";
+    throw ConfigError(e.file(), mapped, e.problem());
+  }
+  return p;
+}
+
+}  // namespace trackdyn::contact

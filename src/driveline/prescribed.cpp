@@ -1,0 +1,88 @@
+#include "trackdyn/driveline/prescribed.hpp"
+
+#include <string>
+
+#include "trackdyn/core/error.hpp"
+
+namespace trackdyn::driveline {
+
+double resolve_drive_wheel_radius(const std::optional<double>& own, const std::optional<double>& vehicle,
+                                  std::string_view field) {
+  if (own) return *own;
+  if (vehicle) {
+    if (!(*vehicle > 0.0) || !std::isfinite(*vehicle))
+      throw ConfigError({}, std::string(field), "the vehicle's drive-wheel radius must be a finite number > 0");
+    return *vehicle;
+  }
+  throw ConfigError({}, std::string(field),
+                    "missing: give the drive-wheel radius here or pass the vehicle's sprocket radius");
+}
+
+// ---- prescribed belt speeds ----
+PrescribedSpeedsDrive::PrescribedSpeedsDrive(PrescribedSpeedsParams p, std::optional<double> vehicle_radius_m)
+    : p_(std::move(p)) {
+  schema::validate(p_);
+  if (p_.drive_wheel_radius_m || vehicle_radius_m)
+    r_ = resolve_drive_wheel_radius(p_.drive_wheel_radius_m, vehicle_radius_m, "drive_wheel_radius_m");
+}
+
+DriveState PrescribedSpeedsDrive::do_initial_state(double) const { return {}; }
+
+SidePair PrescribedSpeedsDrive::do_belt_speeds(double t, StateRef) const {
+  return {p_.left_belt_speed_mps.value(t), p_.right_belt_speed_mps.value(t)};
+}
+
+DriveOutputs PrescribedSpeedsDrive::do_outputs(double t, StateRef s, SidePair f) const {
+  DriveOutputs o;
+  o.belt_speed_mps = do_belt_speeds(t, s);
+  if (r_) {
+    o.wheel_speed_radps = {o.belt_speed_mps.left / *r_, o.belt_speed_mps.right / *r_};
+    o.wheel_torque_Nm = {f.left * *r_, f.right * *r_};
+  }
+  o.track_power_W = f.left * o.belt_speed_mps.left + f.right * o.belt_speed_mps.right;
+  o.source_power_W = o.track_power_W;  // an ideal speed source supplies whatever the tracks take
+  return o;
+}
+
+std::vector<double> PrescribedSpeedsDrive::do_breakpoints() const {
+  return merge_breakpoints(p_.left_belt_speed_mps.breakpoints(), p_.right_belt_speed_mps.breakpoints());
+}
+
+// ---- prescribed drive-wheel torques ----
+PrescribedTorquesDrive::PrescribedTorquesDrive(PrescribedTorquesParams p, std::optional<double> vehicle_radius_m)
+    : p_(std::move(p)) {
+  schema::validate(p_);
+  r_ = resolve_drive_wheel_radius(p_.drive_wheel_radius_m, vehicle_radius_m, "drive_wheel_radius_m");
+}
+
+DriveState PrescribedTorquesDrive::do_initial_state(double v0_mps) const {
+  return {{v0_mps / r_, v0_mps / r_}, 0};
+}
+
+SidePair PrescribedTorquesDrive::do_belt_speeds(double, StateRef s) const {
+  return {s.x[kLeft] * r_, s.x[kRight] * r_};
+}
+
+void PrescribedTorquesDrive::do_derivatives(double t, StateRef, SidePair f, std::span<double> dxdt) const {
+  const double J = p_.wheel_inertia_kgm2;
+  dxdt[kLeft] = (p_.left_torque_Nm.value(t) - f.left * r_) / J;
+  dxdt[kRight] = (p_.right_torque_Nm.value(t) - f.right * r_) / J;
+}
+
+DriveOutputs PrescribedTorquesDrive::do_outputs(double t, StateRef s, SidePair f) const {
+  DriveOutputs o;
+  const double wl = s.x[kLeft], wr = s.x[kRight];
+  o.belt_speed_mps = {wl * r_, wr * r_};
+  o.wheel_speed_radps = {wl, wr};
+  o.wheel_torque_Nm = {f.left * r_, f.right * r_};
+  o.track_power_W = f.left * o.belt_speed_mps.left + f.right * o.belt_speed_mps.right;
+  o.source_power_W = p_.left_torque_Nm.value(t) * wl + p_.right_torque_Nm.value(t) * wr;
+  o.kinetic_energy_J = 0.5 * p_.wheel_inertia_kgm2 * (wl * wl + wr * wr);
+  return o;
+}
+
+std::vector<double> PrescribedTorquesDrive::do_breakpoints() const {
+  return merge_breakpoints(p_.left_torque_Nm.breakpoints(), p_.right_torque_Nm.breakpoints());
+}
+
+}  // namespace trackdyn::driveline
