@@ -54,26 +54,24 @@ HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveli
   contact::TrackKinematics kl{s.u_mps - r * tp.y_left_m, s.v_mps + r * tp.x_m, r, belt.left};
   contact::TrackKinematics kr{s.u_mps - r * tp.y_right_m, s.v_mps + r * tp.x_m, r, belt.right};
 
-  // Quasi-static load transfer depends on the accelerations the loads produce: fixed point, started
-  // from the centripetal part (exact in a steady turn).
-  double ax = -s.v_mps * r, ay = s.u_mps * r;
-  double tension_l = 0.0, tension_r = 0.0;
   const bool transfer = m.load_transfer == LoadTransfer::QuasiStatic;
-  const int max_iter = 30;
-  for (int it = 1; it <= max_iter; ++it) {
+  const bool lift = m.track.front_track_angle_rad > 0.0 || m.track.rear_track_angle_rad > 0.0;
+  double tension_l = 0.0, tension_r = 0.0;
+  // One pass: loads for assumed CoG accelerations (ax, ay) and track tensions -> forces -> the
+  // accelerations those forces produce.
+  auto pass = [&](double ax_in, double ay_in) {
     // In-plane inertia and gravity "forces" per unit mass acting at the CoG height.
-    const double fx = transfer ? gx - ax : gx, fy = transfer ? gy - ay : gy;
-    // Pitch: both tracks' load centres move with x_cog + h fx / g_normal. Roll: moments about the
-    // vehicle centre-line split the load between left (+gauge/2) and right.
+    const double fx = transfer ? gx - ax_in : gx, fy = transfer ? gy - ay_in : gy;
+    // Pitch: both tracks' load centres move to x_cog + h fx / g_normal (from each contact centre, which
+    // the CoG is cog_x ahead of). Roll: moments about the centre-line split left (+gauge/2) and right.
     const double h = m.cog_height_m;
     e.load_centre_x_m = m.cog_x_m + h * fx / g_normal;
     const double dl = (N * m.cog_y_m + m.mass_kg * h * fy) / m.gauge_m;
     e.load_left_N = std::clamp(0.5 * N + dl, 0.0, N);
     e.load_right_N = N - e.load_left_N;
     e.track_unloaded = e.load_left_N <= 0.0 || e.load_right_N <= 0.0;
-    const double xc = e.load_centre_x_m;  // from each contact centre (the CoG is cog_x ahead of it)
-    e.left = contact::evaluate(m.track, kl, {e.load_left_N, xc, tension_l}, wheels_left);
-    e.right = contact::evaluate(m.track, kr, {e.load_right_N, xc, tension_r}, wheels_right);
+    e.left = contact::evaluate(m.track, kl, {e.load_left_N, e.load_centre_x_m, tension_l}, wheels_left);
+    e.right = contact::evaluate(m.track, kr, {e.load_right_N, e.load_centre_x_m, tension_r}, wheels_right);
     // Rolling resistance opposes each track's longitudinal motion (regularised at the friction speed).
     const double vreg = m.track.regularisation_speed_mps;
     const double rr_l = -m.rolling_resistance * e.load_left_N * std::tanh(kl.vx_mps / vreg);
@@ -84,18 +82,50 @@ HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveli
     const double Fy = e.left.lateral_N + e.right.lateral_N;
     const double Mz = e.left.moment_Nm + e.right.moment_Nm + tp.x_m * Fy -
                       (tp.y_left_m * (e.left.longitudinal_N + rr_l) + tp.y_right_m * (e.right.longitudinal_N + rr_r));
-    const double nax = Fx / m.mass_kg + gx, nay = Fy / m.mass_kg + gy;
     e.yaw_acceleration_radps2 = Mz / m.yaw_inertia_kgm2;
-    const double change = std::abs(nax - ax) + std::abs(nay - ay) + std::abs(e.left.longitudinal_N - tension_l) / m.mass_kg +
-                          std::abs(e.right.longitudinal_N - tension_r) / m.mass_kg;
-    ax = nax;
-    ay = nay;
-    tension_l = e.left.longitudinal_N;
-    tension_r = e.right.longitudinal_N;
-    e.load_iterations = it;
-    const bool lift = m.track.front_track_angle_rad > 0.0 || m.track.rear_track_angle_rad > 0.0;
-    if ((!transfer && !lift) || change <= 1e-10 * (1.0 + std::abs(ax) + std::abs(ay))) break;
+    ++e.load_iterations;
+    return std::array<double, 2>{Fx / m.mass_kg + gx, Fy / m.mass_kg + gy};
+  };
+  // Start from the centripetal accelerations (exact in a steady turn).
+  double ax = -s.v_mps * r, ay = s.u_mps * r;
+  auto next = pass(ax, ay);
+  if (transfer || lift) {
+    // The loads are affine in (ax, ay) and the forces linear in the loads as long as no wheel lifts
+    // off, so a chord-Newton iteration with a finite-difference Jacobian converges in one or two
+    // steps (plain fixed-point iteration contracts only by ~0.5 per pass). Track tensions for the
+    // wheel-lift term are updated by fixed point alongside.
+    double j00 = -1.0, j01 = 0.0, j10 = 0.0, j11 = -1.0;  // d(F - z)/dz
+    if (transfer) {
+      const double hx = 1e-3 * (1.0 + std::abs(ax)), hy = 1e-3 * (1.0 + std::abs(ay));
+      const auto fx1 = pass(ax + hx, ay), fy1 = pass(ax, ay + hy);
+      j00 = (fx1[0] - next[0]) / hx - 1.0;
+      j10 = (fx1[1] - next[1]) / hx;
+      j01 = (fy1[0] - next[0]) / hy;
+      j11 = (fy1[1] - next[1]) / hy - 1.0;
+      next = pass(ax, ay);  // leave e (forces, wheels) at the current point again
+    }
+    const double det = j00 * j11 - j01 * j10;
+    for (int it = 0; it < 40; ++it) {
+      const double r0 = next[0] - ax, r1 = next[1] - ay;
+      const double dt_l = e.left.longitudinal_N - tension_l, dt_r = e.right.longitudinal_N - tension_r;
+      const double scale = 1e-10 * (1.0 + std::abs(ax) + std::abs(ay));
+      if (std::abs(r0) + std::abs(r1) <= scale && (!lift || std::abs(dt_l) + std::abs(dt_r) <= 1e-9 * N)) break;
+      if (transfer && std::abs(det) > 1e-12) {
+        ax -= (j11 * r0 - j01 * r1) / det;
+        ay -= (-j10 * r0 + j00 * r1) / det;
+      } else {
+        ax = next[0];
+        ay = next[1];
+      }
+      if (lift) {
+        tension_l = e.left.longitudinal_N;
+        tension_r = e.right.longitudinal_N;
+      }
+      next = pass(ax, ay);
+    }
   }
+  ax = next[0];
+  ay = next[1];
   e.ax_mps2 = ax;
   e.ay_mps2 = ay;
   e.du_dt = ax + s.v_mps * r;
