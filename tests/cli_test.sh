@@ -79,5 +79,42 @@ if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   done
 fi
 
+# Transient runs.
+scen="$src/examples/scenarios"
+check "run brake turn" run 0 run "$scen/brake_turn_kb1.3.yaml" --out "$work/bt"
+check "run reports lock" contains "$out" "brake locked"
+check "timeseries written" test -s "$work/bt/timeseries.csv"
+check "summary written" contains "$(cat "$work/bt/summary.json")" '"what": "brake locked"'
+check "1001 rows + the lock event" test "$(($(wc -l <"$work/bt/timeseries.csv") - 1))" -eq 1002
+check "run spin-out exit 3" run 3 run "$scen/speed_study_7mps.yaml" --out "$work/spin"
+check "spin-out reported" contains "$(cat "$work/spin/summary.json")" '"status": "unstable"'
+check "table not monotonic" run 2 run "$data/scenario_bad_table.yaml" --out "$work/bad_table"
+check "table field named" contains "$err" "drive.prescribed_speeds.left_belt_speed_mps"
+check "table file named" contains "$err" "scenario_bad_table.yaml"
+check "table writes nothing" empty_dir "$work/bad_table"
+check "brake factor <= 0" run 2 run "$scen/brake_turn_kb1.3.yaml" --set drive.cletrac.brake_factor=0 --out "$work/bad_kb"
+check "brake factor named" contains "$err" "brake_factor"
+check "brake factor writes nothing" empty_dir "$work/bad_kb"
+check "inertia <= 0" run 2 run "$scen/brake_turn_kb1.3.yaml" --set drive.cletrac.brake_inertia_kgm2=0
+check "inertia named" contains "$err" "brake_inertia_kgm2"
+check "slope >= 90" run 2 run "$scen/slope_spiral_cog_central.yaml" --set slope.angle_deg=90 --out "$work/bad_slope"
+check "slope named" contains "$err" "slope.angle_deg"
+check "slope writes nothing" empty_dir "$work/bad_slope"
+check "no yaw inertia" run 2 run "$data/scenario_missing_inertia.yaml"
+check "no yaw inertia named" contains "$err" "yaw_radius_of_gyration_m"
+check "stationary" run 0 stationary "$scen/brake_turn_kb1.3.yaml"
+check "stationary brake torque" contains "$out" "stationary_brake_torque_Nm"
+check "timestep study" run 0 study timestep "$scen/brake_turn_kb1.3.yaml" --steps 0.01,0.003 --out "$work/ts"
+check "timestep csv" test "$(wc -l <"$work/ts/timestep_study.csv")" -eq 4
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  check "run plots" run 0 run "$scen/brake_turn_kb1.3.yaml" "$scen/brake_turn_kb1.5.yaml" --out "$work/cmp" --plot -q
+  for png in brake_turn_kb1.3/trajectory brake_turn_kb1.3/yaw_rate brake_turn_kb1.3/forces brake_turn_kb1.5/drive \
+             comparison_trajectories comparison_yaw_rate; do
+    check "$png" test -s "$work/cmp/$png.png"
+  done
+  check "timestep plots" run 0 study timestep "$scen/brake_turn_kb1.3.yaml" --steps 0.01,0.003 --out "$work/tsp" --plot
+  check "fig 6.6" test -s "$work/tsp/fig6_6_yaw_rate_vs_step.png"
+fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
