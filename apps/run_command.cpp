@@ -58,7 +58,7 @@ std::string header(std::size_t wheels, std::size_t drive_states) {
       h += fmt::format(",{}_{}", side, c);
     for (std::size_t q = 0; q < wheels; ++q) h += fmt::format(",{}_wheel{}_load_N", side, q + 1);
   }
-  h += ",load_centre_x_m,drive_mode,engine_torque_Nm,brake_torque_Nm,brake_power_W,drive_energy_J,hull_energy_J";
+  h += ",load_centre_x_m,load_centre_right_x_m,heave_m,roll_deg,pitch_deg,drive_mode,engine_torque_Nm,brake_torque_Nm,brake_power_W,drive_energy_J,hull_energy_J";
   for (std::size_t k = 0; k < drive_states; ++k) h += fmt::format(",drive_state{}", k);
   return h + "\n";
 }
@@ -82,7 +82,9 @@ void row(fmt::memory_buffer& b, const dyn::PlanarVehicle& m, const dyn::Sample& 
     for (const auto& wf : *w[k]) fmt::format_to(it, ",{:.6g}", wf.normal_N);
   }
   const auto nan_blank = [](double v) { return std::isfinite(v) ? fmt::format("{:.7g}", v) : std::string(); };
-  fmt::format_to(it, ",{:.6g},{},{},{:.7g},{:.7g},{:.7g},{:.7g}", s.eval.load_centre_x_m, s.mode,
+  fmt::format_to(it, ",{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}", s.eval.load_centre_x_m, s.eval.load_centre_right_x_m, h.heave_m,
+                 h.roll_rad * 180.0 / M_PI, h.pitch_rad * 180.0 / M_PI);
+  fmt::format_to(it, ",{},{},{:.7g},{:.7g},{:.7g},{:.7g}", s.mode,
                  nan_blank(s.drive.engine_torque_Nm), s.drive.brake_torque_Nm, s.drive.dissipated_power_W,
                  s.drive.kinetic_energy_J, dyn::hull_kinetic_energy(m, s.hull));
   for (double x : s.drive_state) fmt::format_to(it, ",{:.9g}", x);

@@ -307,3 +307,32 @@ TEST(Transient, IntegratorFailureIsAStatusWithTimeAndState) {
     EXPECT_TRUE(std::isfinite(r.final_hull.x_m));
   }
 }
+
+TEST(Transient, SuspensionSettlesToTheQuasiStaticLoadTransfer) {
+  // In a steady circle the spring-damper option must come to the loads the quasi-static one computes.
+  const auto sm = model(go_vehicle(), go_terrain(), {}, LoadTransfer::Suspension);
+  const auto qm = model(go_vehicle(), go_terrain(), {}, LoadTransfer::QuasiStatic);
+  const auto r = simulate(sm, speeds(3.2, 4.8), options(30.0, 4.0));
+  ASSERT_EQ(r.status, SimStatus::Completed);
+  const auto es = evaluate_hull(sm, r.final_hull, {3.2, 4.8});
+  HullState rigid = r.final_hull;
+  rigid.heave_m = rigid.roll_rad = rigid.pitch_rad = 0.0;
+  rigid.heave_rate_mps = rigid.roll_rate_radps = rigid.pitch_rate_radps = 0.0;
+  const auto eq = evaluate_hull(qm, rigid, {3.2, 4.8});
+  EXPECT_GT(eq.load_right_N - eq.load_left_N, 1000.0);  // a left turn loads the outer (right) track
+  // Per-track pitch springs carry equal moments, so the lighter track's load centre shifts more than
+  // the common one of the quasi-static option: compare the loads and the total pitch moment (the small
+  // load difference follows from the slightly different lateral forces).
+  EXPECT_NEAR(es.load_left_N / eq.load_left_N, 1.0, 1e-3);
+  EXPECT_NEAR(es.load_right_N / eq.load_right_N, 1.0, 1e-3);
+  const double pitch_s = es.load_left_N * es.load_centre_x_m + es.load_right_N * es.load_centre_right_x_m;
+  const double pitch_q = (eq.load_left_N + eq.load_right_N) * eq.load_centre_x_m;
+  const double N = eq.load_left_N + eq.load_right_N;
+  EXPECT_NEAR(pitch_s, pitch_q, 0.002 * N * 0.8);  // 0.2 % of the weight times the half contact length
+  EXPECT_NEAR(es.yaw_acceleration_radps2, 0.0, 1e-6);
+  EXPECT_GT(r.final_hull.roll_rad, 0.0);  // leaning out of a left turn: roll about +x lifts the left side
+  // and at rest it stays exactly in static equilibrium
+  const auto rest = simulate(sm, speeds(0.0, 0.0), options(10.0));
+  EXPECT_EQ(rest.final_hull.heave_m, 0.0);
+  EXPECT_EQ(rest.final_hull.pitch_rad, 0.0);
+}

@@ -18,3 +18,12 @@ track:
     count: 6
 driveline:
   steering: regenerative
+# Hull-track spring-dampers for load_transfer: suspension. ASSUMED (not in the seed): heave and pitch
+# natural frequencies of 1.5 Hz with 30 % damping, radii of gyration 0.6 m (roll) and 0.5 m (pitch).
+suspension:
+  heave_stiffness_N_per_m: 222000      # per track
+  heave_damping_Ns_per_m: 14100
+  pitch_stiffness_Nm_per_rad: 55500
+  pitch_damping_Nms_per_rad: 3500
+  roll_radius_of_gyration_m: 0.6
+  pitch_radius_of_gyration_m: 0.5

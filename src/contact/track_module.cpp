@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -129,7 +130,8 @@ Distribution distribute(const TrackModuleParams& p, const TrackLoad& load, doubl
 
 // Friction per eq. 3.3 with the ch. 4 regularisation; `Law` selects 1/max(|v|, v_reg) or
 // 1/sqrt(|v|^2 + v_reg^2) as the factor turning the sliding velocity into the utilised fraction.
-template <FrictionLaw Law>
+// d >= |s| always, so the unit-bounded s/d is formed first: no overflow or NaN even if d is tiny.
+template <FrictionLaw Law, bool PerWheel>
 void friction(const TrackModuleParams& p, const TrackKinematics& k, const double* N, TrackForces& f,
               WheelForce* wheels) {
   const double* x = p.wheel_x_m.data();
@@ -138,6 +140,8 @@ void friction(const TrackModuleParams& p, const TrackKinematics& k, const double
   const double vy = k.vy_mps, w = k.yaw_rate_radps;
   const double mu_l = p.mu_longitudinal, mu_t = p.mu_lateral;
   const double v_reg = p.regularisation_speed_mps, v_reg2 = v_reg * v_reg;
+  // d > 0 even for an unvalidated v_reg <= 0 (then s = 0 gives s/d = 0, not 0/0).
+  const double d_min = std::max(v_reg, std::numeric_limits<double>::min());
   double fl = 0.0, ft = 0.0, m = 0.0;
   int regularised = 0;
   for (int i = 0; i < n; ++i) {
@@ -145,16 +149,16 @@ void friction(const TrackModuleParams& p, const TrackKinematics& k, const double
     const double s2 = sx * sx + sy * sy;
     double d;
     if constexpr (Law == FrictionLaw::LinearSaturated)
-      d = std::max(std::sqrt(s2), v_reg);
+      d = std::max(std::sqrt(s2), d_min);
     else
-      d = std::sqrt(s2 + v_reg2);
-    const double c = d > 0.0 ? N[i] / d : 0.0;  // d > 0 whenever v_reg > 0 (validate)
-    const double fx = -mu_l * c * sx, fy = -mu_t * c * sy;
+      d = std::max(std::sqrt(s2 + v_reg2), d_min);
+    const double inv = 1.0 / d;
+    const double fx = -mu_l * N[i] * (sx * inv), fy = -mu_t * N[i] * (sy * inv);
     fl += fx;
     ft += fy;
     m += x[i] * fy;
-    regularised += (N[i] > 0.0 && s2 < v_reg2) ? 1 : 0;
-    if (wheels) wheels[i] = WheelForce{x[i], N[i], fx, fy, sx, sy};
+    regularised += (N[i] > 0.0) & (s2 < v_reg2);
+    if constexpr (PerWheel) wheels[i] = WheelForce{x[i], N[i], fx, fy, sx, sy};
   }
   f.longitudinal_N = fl;
   f.lateral_N = ft;
@@ -187,10 +191,13 @@ TrackForces evaluate(const TrackModuleParams& p, const TrackKinematics& k, const
   TrackForces f;
   f.load_status = d.status;
   f.wheel_lift_N = d.lift_N;
-  if (p.law == FrictionLaw::Smooth)
-    friction<FrictionLaw::Smooth>(p, k, N, f, wheels);
+  const bool smooth = p.law == FrictionLaw::Smooth;
+  if (wheels)
+    smooth ? friction<FrictionLaw::Smooth, true>(p, k, N, f, wheels)
+           : friction<FrictionLaw::LinearSaturated, true>(p, k, N, f, wheels);
   else
-    friction<FrictionLaw::LinearSaturated>(p, k, N, f, wheels);
+    smooth ? friction<FrictionLaw::Smooth, false>(p, k, N, f, wheels)
+           : friction<FrictionLaw::LinearSaturated, false>(p, k, N, f, wheels);
   f.drive_torque_Nm = f.longitudinal_N * p.drive_wheel_radius_m;  // eq. 3.17
   // Spin pole: the sliding field (sx - w y, vy + w x) vanishes at x = -vy/w, y = sx/w.
   const double w = k.yaw_rate_radps;

@@ -31,12 +31,81 @@ PlanarVehicle make_planar_vehicle(const Vehicle& vehicle, const Terrain& terrain
   m.ascent_direction_rad = slope.ascent_direction_deg * kDeg;
   m.rolling_resistance = terrain.specific_rolling_resistance;
   m.load_transfer = load_transfer;
+  if (load_transfer == LoadTransfer::Suspension) {
+    if (!vehicle.suspension)
+      throw ConfigError({}, "vehicle.suspension", "load_transfer: suspension needs the vehicle's suspension group");
+    const auto& su = *vehicle.suspension;
+    m.heave_k = su.heave_stiffness_N_per_m;
+    m.heave_c = su.heave_damping_Ns_per_m;
+    m.pitch_k = su.pitch_stiffness_Nm_per_rad;
+    m.pitch_c = su.pitch_damping_Nms_per_rad;
+    m.roll_inertia_kgm2 = vehicle.mass_kg * su.roll_radius_of_gyration_m * su.roll_radius_of_gyration_m;
+    m.pitch_inertia_kgm2 = vehicle.mass_kg * su.pitch_radius_of_gyration_m * su.pitch_radius_of_gyration_m;
+  }
   return m;
 }
 
 TrackPlacement track_placement(const PlanarVehicle& m) {
   return {-m.cog_x_m, 0.5 * m.gauge_m - m.cog_y_m, -0.5 * m.gauge_m - m.cog_y_m};
 }
+
+namespace {
+// Load transfer through the hull-track spring-dampers: the loads follow from the suspension states,
+// so there is no algebraic loop. Per track s at lateral offset y_s from the CoG:
+//   F_z,s = G_s,static - k_z (z + phi y_s) - c_z (z' + phi' y_s)        (ground reaction, >= 0)
+//   P_s   = -x_cog G_s,static - k_p theta - c_p theta'                    (pitch moment on the hull)
+// the ground reaction of track s sits at x_c,s = -P_s / F_z,s from its contact centre, and
+//   m z'' = sum F_z,s - N,   I_xx phi'' = sum y_s F_z,s + h sum F_y,   I_yy theta'' = sum P_s - h sum F_x + x_cog sum F_z,s
+HullEvaluation evaluate_suspended(const PlanarVehicle& m, const HullState& s, const TrackPlacement& tp,
+                                  const contact::TrackKinematics& kl, const contact::TrackKinematics& kr, double gx,
+                                  double gy, double N, contact::WheelForce* wheels_left, contact::WheelForce* wheels_right) {
+  HullEvaluation e;
+  const double gl_static = 0.5 * N + N * m.cog_y_m / m.gauge_m, gr_static = N - gl_static;
+  const double y[2] = {tp.y_left_m, tp.y_right_m};
+  const double g_static[2] = {gl_static, gr_static};
+  double fz[2], xc[2];
+  const double x_lo = m.track.wheel_x_m.front(), x_hi = m.track.wheel_x_m.back();
+  double pitch_moment = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    fz[k] = std::max(0.0, g_static[k] - m.heave_k * (s.heave_m + s.roll_rad * y[k]) -
+                              m.heave_c * (s.heave_rate_mps + s.roll_rate_radps * y[k]));
+    const double p = -m.cog_x_m * g_static[k] - m.pitch_k * s.pitch_rad - m.pitch_c * s.pitch_rate_radps;
+    xc[k] = fz[k] > 0.0 ? std::clamp(-p / fz[k], x_lo, x_hi) : 0.0;
+    pitch_moment += -xc[k] * fz[k];  // what the track can actually transmit
+  }
+  e.load_left_N = fz[0];
+  e.load_right_N = fz[1];
+  e.load_centre_x_m = xc[0];
+  e.load_centre_right_x_m = xc[1];
+  e.track_unloaded = fz[0] <= 0.0 || fz[1] <= 0.0;
+  const bool lift = m.track.front_track_angle_rad > 0.0 || m.track.rear_track_angle_rad > 0.0;
+  double tl = 0.0, tr = 0.0;
+  for (int it = 0; it < 40; ++it) {
+    e.left = contact::evaluate(m.track, kl, {fz[0], xc[0], tl}, wheels_left);
+    e.right = contact::evaluate(m.track, kr, {fz[1], xc[1], tr}, wheels_right);
+    ++e.load_iterations;
+    if (!lift || std::abs(e.left.longitudinal_N - tl) + std::abs(e.right.longitudinal_N - tr) <= 1e-9 * N) break;
+    tl = e.left.longitudinal_N;
+    tr = e.right.longitudinal_N;
+  }
+  const double vreg = m.track.regularisation_speed_mps;
+  e.rolling_resistance_left_N = -m.rolling_resistance * fz[0] * std::tanh(kl.vx_mps / vreg);
+  e.rolling_resistance_right_N = -m.rolling_resistance * fz[1] * std::tanh(kr.vx_mps / vreg);
+  const double fl = e.left.longitudinal_N + e.rolling_resistance_left_N, fr = e.right.longitudinal_N + e.rolling_resistance_right_N;
+  const double Fx = fl + fr, Fy = e.left.lateral_N + e.right.lateral_N;
+  const double Mz = e.left.moment_Nm + e.right.moment_Nm + tp.x_m * Fy - (tp.y_left_m * fl + tp.y_right_m * fr);
+  e.ax_mps2 = Fx / m.mass_kg + gx;
+  e.ay_mps2 = Fy / m.mass_kg + gy;
+  e.yaw_acceleration_radps2 = Mz / m.yaw_inertia_kgm2;
+  e.du_dt = e.ax_mps2 + s.v_mps * s.yaw_rate_radps;
+  e.dv_dt = e.ay_mps2 - s.u_mps * s.yaw_rate_radps;
+  const double h = m.cog_height_m;
+  e.heave_acceleration_mps2 = (fz[0] + fz[1] - N) / m.mass_kg;
+  e.roll_acceleration_radps2 = (y[0] * fz[0] + y[1] * fz[1] + h * Fy) / m.roll_inertia_kgm2;
+  e.pitch_acceleration_radps2 = (pitch_moment - h * Fx + m.cog_x_m * (fz[0] + fz[1])) / m.pitch_inertia_kgm2;
+  return e;
+}
+}  // namespace
 
 HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveline::SidePair belt,
                              contact::WheelForce* wheels_left, contact::WheelForce* wheels_right) {
@@ -54,6 +123,7 @@ HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveli
   contact::TrackKinematics kl{s.u_mps - r * tp.y_left_m, s.v_mps + r * tp.x_m, r, belt.left};
   contact::TrackKinematics kr{s.u_mps - r * tp.y_right_m, s.v_mps + r * tp.x_m, r, belt.right};
 
+  if (m.load_transfer == LoadTransfer::Suspension) return evaluate_suspended(m, s, tp, kl, kr, gx, gy, N, wheels_left, wheels_right);
   const bool transfer = m.load_transfer == LoadTransfer::QuasiStatic;
   const bool lift = m.track.front_track_angle_rad > 0.0 || m.track.rear_track_angle_rad > 0.0;
   double tension_l = 0.0, tension_r = 0.0;
@@ -126,6 +196,7 @@ HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveli
   }
   ax = next[0];
   ay = next[1];
+  e.load_centre_right_x_m = e.load_centre_x_m;
   e.ax_mps2 = ax;
   e.ay_mps2 = ay;
   e.du_dt = ax + s.v_mps * r;

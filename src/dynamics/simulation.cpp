@@ -22,15 +22,12 @@ const char* to_string(SimStatus s) {
 }
 
 namespace {
-HullState unpack(const State& y) { return {y[0], y[1], y[2], y[3], y[4], y[5]}; }
+HullState unpack(const State& y) { return {y[0], y[1], y[2], y[3], y[4], y[5], y[6], y[7], y[8], y[9], y[10], y[11]}; }
 
 void pack(const HullState& h, State& y) {
-  y[0] = h.x_m;
-  y[1] = h.y_m;
-  y[2] = h.heading_rad;
-  y[3] = h.u_mps;
-  y[4] = h.v_mps;
-  y[5] = h.yaw_rate_radps;
+  const double v[kHullStates] = {h.x_m, h.y_m, h.heading_rad, h.u_mps, h.v_mps, h.yaw_rate_radps,
+                                 h.heave_m, h.heave_rate_mps, h.roll_rad, h.roll_rate_radps, h.pitch_rad, h.pitch_rate_radps};
+  std::copy(v, v + kHullStates, y.begin());
 }
 
 // The whole vehicle (hull + drive) for one frozen drive mode.
@@ -57,6 +54,12 @@ struct System {
     dy[3] = e.du_dt;
     dy[4] = e.dv_dt;
     dy[5] = e.yaw_acceleration_radps2;
+    dy[6] = y[7];  // suspension states: all zero without the suspension option
+    dy[7] = e.heave_acceleration_mps2;
+    dy[8] = y[9];
+    dy[9] = e.roll_acceleration_radps2;
+    dy[10] = y[11];
+    dy[11] = e.pitch_acceleration_radps2;
     d->derivatives(t, drive_ref(y), drive_forces(e), std::span<double>(dy).subspan(kHullStates));
   }
   std::vector<double> events(const State& y, double t) const {

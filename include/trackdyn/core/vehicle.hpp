@@ -83,6 +83,33 @@ struct Driveline {
   }
 };
 
+// Spring-dampers between hull and each track (seed 000 sec. 3.1.3 / ch. 5: a translational and a
+// rotational spring-damper per track module), used by load_transfer: suspension.
+struct Suspension {
+  double heave_stiffness_N_per_m = std::nan("");
+  double heave_damping_Ns_per_m = std::nan("");
+  double pitch_stiffness_Nm_per_rad = std::nan("");
+  double pitch_damping_Nms_per_rad = std::nan("");
+  double roll_radius_of_gyration_m = std::nan("");
+  double pitch_radius_of_gyration_m = std::nan("");
+
+  template <class V>
+  void visit(V& v) {
+    v.field("heave_stiffness_N_per_m", heave_stiffness_N_per_m,
+            {.unit = "N/m", .doc = "vertical stiffness between hull and one track", .min = 0.0, .min_open = true, .required = true});
+    v.field("heave_damping_Ns_per_m", heave_damping_Ns_per_m,
+            {.unit = "N s/m", .doc = "vertical damping between hull and one track", .min = 0.0, .required = true});
+    v.field("pitch_stiffness_Nm_per_rad", pitch_stiffness_Nm_per_rad,
+            {.unit = "N m/rad", .doc = "pitch stiffness between hull and one track", .min = 0.0, .min_open = true, .required = true});
+    v.field("pitch_damping_Nms_per_rad", pitch_damping_Nms_per_rad,
+            {.unit = "N m s/rad", .doc = "pitch damping between hull and one track", .min = 0.0, .required = true});
+    v.field("roll_radius_of_gyration_m", roll_radius_of_gyration_m,
+            {.unit = "m", .doc = "hull radius of gyration about its longitudinal axis", .min = 0.0, .min_open = true, .required = true});
+    v.field("pitch_radius_of_gyration_m", pitch_radius_of_gyration_m,
+            {.unit = "m", .doc = "hull radius of gyration about its lateral axis", .min = 0.0, .min_open = true, .required = true});
+  }
+};
+
 struct Vehicle {
   std::string name;
   std::string source;  // where the numbers come from
@@ -91,6 +118,7 @@ struct Vehicle {
   CentreOfGravity cog;
   Track track;
   Driveline driveline;
+  std::optional<Suspension> suspension;
 
   template <class V>
   void visit(V& v) {
@@ -102,6 +130,7 @@ struct Vehicle {
     v.group("cog", cog, "centre of gravity");
     v.group("track", track, "one track (both tracks are alike)");
     v.group("driveline", driveline, "driveline and steering transmission");
+    v.optional_group("suspension", suspension, "hull-track spring-dampers (transient load_transfer: suspension)");
   }
   void check(const schema::Context& ctx) const;
 

@@ -20,6 +20,7 @@ namespace trackdyn::dynamics {
 enum class LoadTransfer {
   None,         // static loads only (CoG position and slope)
   QuasiStatic,  // plus the inertia forces of the current accelerations through the CoG height
+  Suspension,   // through heave/pitch/roll of the hull on spring-dampers to each track (6 more states)
 };
 
 struct Slope {
@@ -45,6 +46,8 @@ struct PlanarVehicle {
   double rolling_resistance = 0;  // SRR, opposing each track's longitudinal motion
   LoadTransfer load_transfer = LoadTransfer::QuasiStatic;
   contact::TrackModuleParams track;  // both tracks alike
+  // LoadTransfer::Suspension only (per track; inertias of the hull)
+  double heave_k = 0, heave_c = 0, pitch_k = 0, pitch_c = 0, roll_inertia_kgm2 = 0, pitch_inertia_kgm2 = 0;
 };
 
 // Builds and validates the model (ConfigError naming vehicle./terrain. fields). The vehicle must give
@@ -52,22 +55,27 @@ struct PlanarVehicle {
 PlanarVehicle make_planar_vehicle(const Vehicle& vehicle, const Terrain& terrain, const Slope& slope,
                                   LoadTransfer load_transfer, contact::FrictionLaw law, double regularisation_speed_mps);
 
-// Hull state: CoG position and heading in ground axes, velocities in body axes.
+// Hull state: CoG position and heading in ground axes, velocities in body axes; with the suspension
+// option also heave (up), roll (about +x) and pitch (about +y, nose down) of the hull relative to the
+// tracks, measured from static equilibrium (small angles).
 struct HullState {
   double x_m = 0, y_m = 0, heading_rad = 0;
   double u_mps = 0, v_mps = 0, yaw_rate_radps = 0;
+  double heave_m = 0, heave_rate_mps = 0, roll_rad = 0, roll_rate_radps = 0, pitch_rad = 0, pitch_rate_radps = 0;
 };
-inline constexpr std::size_t kHullStates = 6;
+inline constexpr std::size_t kHullStates = 12;
 
 // Everything the hull equations produce at one instant.
 struct HullEvaluation {
   double ax_mps2 = 0, ay_mps2 = 0;  // CoG acceleration in body axes (inertial)
   double yaw_acceleration_radps2 = 0;
   double du_dt = 0, dv_dt = 0;      // body-velocity derivatives
+  double heave_acceleration_mps2 = 0, roll_acceleration_radps2 = 0, pitch_acceleration_radps2 = 0;  // suspension
   contact::TrackForces left, right;
   double rolling_resistance_left_N = 0, rolling_resistance_right_N = 0;  // opposing each track's motion
   double load_left_N = 0, load_right_N = 0;  // normal load per track
   double load_centre_x_m = 0;                // resultant of each track's load, from its contact centre, + forward
+  double load_centre_right_x_m = 0;          // the right track's (differs from the left's only with suspension)
   int load_iterations = 0;                   // fixed-point iterations of the quasi-static transfer
   bool track_unloaded = false;               // one track's load reached zero (tip-over onset)
 };

@@ -87,8 +87,10 @@ struct Scenario {
     v.field("duration_s", duration_s, {.unit = "s", .doc = "simulated time", .min = 0.0, .max = 1e6, .min_open = true});
     v.group("initial", initial, "initial conditions");
     v.group("slope", slope, "inclined ground plane");
-    v.choice("load_transfer", load_transfer, {{"none", LoadTransfer::None}, {"quasi_static", LoadTransfer::QuasiStatic}},
-             {.doc = "none: static loads; quasi_static: inertia forces through the CoG height"});
+    v.choice("load_transfer", load_transfer,
+             {{"none", LoadTransfer::None}, {"quasi_static", LoadTransfer::QuasiStatic}, {"suspension", LoadTransfer::Suspension}},
+             {.doc = "none: static loads; quasi_static: inertia forces through the CoG height; suspension: through "
+                     "hull heave/pitch/roll on the vehicle's spring-dampers"});
     v.group("contact", contact, "track-ground friction options");
     v.group("drive", drive, "drive input / steering transmission");
     v.optional_group("stationary_calibration", stationary_calibration,
