@@ -9,18 +9,22 @@
 #include "steady_command.hpp"
 #include "trackdyn/core/terrain.hpp"
 #include "trackdyn/core/vehicle.hpp"
+#include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/steady/skid_steer.hpp"
 
 namespace {
 void add_schema_command(CLI::App& app) {
   static std::string which;
   auto* cmd = app.add_subcommand("schema", "print the parameter table (name, type, unit, default, range, meaning)");
-  cmd->add_option("struct", which, "vehicle | terrain | steady-case")->required()->check(CLI::IsMember({"vehicle", "terrain", "steady-case"}));
+  cmd->add_option("struct", which, "vehicle | terrain | steady-case | scenario")
+      ->required()
+      ->check(CLI::IsMember({"vehicle", "terrain", "steady-case", "scenario"}));
   cmd->callback([] {
     using namespace trackdyn;
-    const auto rows = which == "vehicle"   ? schema::describe<Vehicle>()
-                      : which == "terrain" ? schema::describe<Terrain>()
-                                           : schema::describe<steady::SteadyCase>();
+    const auto rows = which == "vehicle"      ? schema::describe<Vehicle>()
+                      : which == "terrain"    ? schema::describe<Terrain>()
+                      : which == "scenario"   ? schema::describe<dynamics::Scenario>()
+                                              : schema::describe<steady::SteadyCase>();
     fmt::print("{}", schema::markdown_table(rows));
   });
 }

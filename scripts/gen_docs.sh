@@ -8,7 +8,7 @@ bin="${1:-$here/build/trackdyn}"
   echo
   echo "Generated from the schemas in \`include/trackdyn/\` by \`scripts/gen_docs.sh\` (also: \`trackdyn schema NAME\`)."
   echo "A test fails when this page and the code disagree."
-  for s in vehicle terrain steady-case; do
+  for s in vehicle terrain steady-case scenario; do
     echo
     echo "## $s"
     echo

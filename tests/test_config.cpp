@@ -7,6 +7,7 @@
 #include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/io/yaml.hpp"
+#include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/steady/skid_steer.hpp"
 
 using namespace trackdyn;
@@ -153,6 +154,7 @@ TEST(Config, DocsTableComesFromTheSchema) {
       << "docs/parameters.md is out of date: run scripts/gen_docs.sh";
   EXPECT_NE(ss.str().find(schema::markdown_table(schema::describe<Terrain>())), std::string::npos);
   EXPECT_NE(ss.str().find(schema::markdown_table(schema::describe<steady::SteadyCase>())), std::string::npos);
+  EXPECT_NE(ss.str().find(schema::markdown_table(schema::describe<dynamics::Scenario>())), std::string::npos);
 }
 
 TEST(Config, BundledExamplesLoadAndEchoToJson) {
