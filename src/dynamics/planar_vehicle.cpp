@@ -50,6 +50,21 @@ TrackPlacement track_placement(const PlanarVehicle& m) {
 }
 
 namespace {
+// Rolling resistance (opposing each track's longitudinal motion, regularised at the friction speed),
+// net in-plane force (Fx, Fy) on the hull and its yaw acceleration, from the track modules' outputs.
+std::array<double, 2> hull_forces(const PlanarVehicle& m, const TrackPlacement& tp, const contact::TrackKinematics& kl,
+                                  const contact::TrackKinematics& kr, HullEvaluation& e) {
+  const double vreg = m.track.regularisation_speed_mps;
+  e.rolling_resistance_left_N = -m.rolling_resistance * e.load_left_N * std::tanh(kl.vx_mps / vreg);
+  e.rolling_resistance_right_N = -m.rolling_resistance * e.load_right_N * std::tanh(kr.vx_mps / vreg);
+  const double fl = e.left.longitudinal_N + e.rolling_resistance_left_N;
+  const double fr = e.right.longitudinal_N + e.rolling_resistance_right_N;
+  const double Fy = e.left.lateral_N + e.right.lateral_N;
+  const double Mz = e.left.moment_Nm + e.right.moment_Nm + tp.x_m * Fy - (tp.y_left_m * fl + tp.y_right_m * fr);
+  e.yaw_acceleration_radps2 = Mz / m.yaw_inertia_kgm2;
+  return {fl + fr, Fy};
+}
+
 // Load transfer through the hull-track spring-dampers: the loads follow from the suspension states,
 // so there is no algebraic loop. Per track s at lateral offset y_s from the CoG:
 //   F_z,s = G_s,static - k_z (z + phi y_s) - c_z (z' + phi' y_s)        (ground reaction, >= 0)
@@ -88,15 +103,9 @@ HullEvaluation evaluate_suspended(const PlanarVehicle& m, const HullState& s, co
     tl = e.left.longitudinal_N;
     tr = e.right.longitudinal_N;
   }
-  const double vreg = m.track.regularisation_speed_mps;
-  e.rolling_resistance_left_N = -m.rolling_resistance * fz[0] * std::tanh(kl.vx_mps / vreg);
-  e.rolling_resistance_right_N = -m.rolling_resistance * fz[1] * std::tanh(kr.vx_mps / vreg);
-  const double fl = e.left.longitudinal_N + e.rolling_resistance_left_N, fr = e.right.longitudinal_N + e.rolling_resistance_right_N;
-  const double Fx = fl + fr, Fy = e.left.lateral_N + e.right.lateral_N;
-  const double Mz = e.left.moment_Nm + e.right.moment_Nm + tp.x_m * Fy - (tp.y_left_m * fl + tp.y_right_m * fr);
+  const auto [Fx, Fy] = hull_forces(m, tp, kl, kr, e);
   e.ax_mps2 = Fx / m.mass_kg + gx;
   e.ay_mps2 = Fy / m.mass_kg + gy;
-  e.yaw_acceleration_radps2 = Mz / m.yaw_inertia_kgm2;
   e.du_dt = e.ax_mps2 + s.v_mps * s.yaw_rate_radps;
   e.dv_dt = e.ay_mps2 - s.u_mps * s.yaw_rate_radps;
   const double h = m.cog_height_m;
@@ -142,17 +151,7 @@ HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveli
     e.track_unloaded = e.load_left_N <= 0.0 || e.load_right_N <= 0.0;
     e.left = contact::evaluate(m.track, kl, {e.load_left_N, e.load_centre_x_m, tension_l}, wheels_left);
     e.right = contact::evaluate(m.track, kr, {e.load_right_N, e.load_centre_x_m, tension_r}, wheels_right);
-    // Rolling resistance opposes each track's longitudinal motion (regularised at the friction speed).
-    const double vreg = m.track.regularisation_speed_mps;
-    const double rr_l = -m.rolling_resistance * e.load_left_N * std::tanh(kl.vx_mps / vreg);
-    const double rr_r = -m.rolling_resistance * e.load_right_N * std::tanh(kr.vx_mps / vreg);
-    e.rolling_resistance_left_N = rr_l;
-    e.rolling_resistance_right_N = rr_r;
-    const double Fx = e.left.longitudinal_N + e.right.longitudinal_N + rr_l + rr_r;
-    const double Fy = e.left.lateral_N + e.right.lateral_N;
-    const double Mz = e.left.moment_Nm + e.right.moment_Nm + tp.x_m * Fy -
-                      (tp.y_left_m * (e.left.longitudinal_N + rr_l) + tp.y_right_m * (e.right.longitudinal_N + rr_r));
-    e.yaw_acceleration_radps2 = Mz / m.yaw_inertia_kgm2;
+    const auto [Fx, Fy] = hull_forces(m, tp, kl, kr, e);
     ++e.load_iterations;
     return std::array<double, 2>{Fx / m.mass_kg + gx, Fy / m.mass_kg + gy};
   };
