@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "trackdyn/core/terrain.hpp"
+#include "trackdyn/driveline/schedule.hpp"
 #include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/io/yaml.hpp"
@@ -164,4 +165,28 @@ TEST(Config, BundledExamplesLoadAndEchoToJson) {
   EXPECT_EQ(j["driveline"]["steering"], "regenerative");
   for (const char* t : {"/terrain/dry_asphalt.yaml", "/terrain/wet_grass.yaml"})
     EXPECT_NO_THROW(load_terrain(std::string(TRACKDYN_EXAMPLES_DIR) + t));
+}
+
+TEST(Config, UnknownKeysAreReportedBeforeCrossFieldChecks) {
+  // A typo must be named as such, not as the field it failed to set.
+  driveline::Schedule s;
+  try {
+    io::YamlReader::from_string("type: constant\nvalu: 1\n", "s.yaml").read(s);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "valu");
+    EXPECT_NE(std::string(e.what()).find("did you mean 'value'"), std::string::npos) << e.what();
+  }
+  Vehicle v;
+  try {
+    io::YamlReader::from_string(std::string(kGood) + "cog:\n  x_m: 0.9\n  heigth_m: 1\n", "v.yaml").read(v);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "cog.heigth_m");
+  }
+}
+
+TEST(Config, MarkdownTableEscapesPipes) {
+  const std::vector<schema::DocRow> rows{{"a", "number", "-", "1", "any", "x | y"}};
+  EXPECT_NE(schema::markdown_table(rows).find("x \\| y"), std::string::npos);
 }

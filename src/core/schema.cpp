@@ -163,9 +163,18 @@ void Describer::enum_field(std::string_view name, std::string& token, std::span<
 void Describer::enter(std::string_view name, std::string_view, bool) { path_.push(name); }
 
 std::string markdown_table(const std::vector<DocRow>& rows) {
+  const auto cell = [](const std::string& text) {  // a '|' would end the cell
+    std::string out;
+    for (char c : text) {
+      if (c == '|') out += '\\';
+      out += c;
+    }
+    return out;
+  };
   std::string out = "| parameter | type | unit | default | valid range | meaning |\n|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
-    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", r.path, r.type, r.unit, r.default_value, r.range, r.doc);
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", r.path, cell(r.type), cell(r.unit), cell(r.default_value),
+                       cell(r.range), cell(r.doc));
   return out;
 }
 

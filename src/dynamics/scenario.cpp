@@ -130,6 +130,8 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
   } catch (const ConfigError& e) {
     throw ConfigError(scenario_file, "drive." + e.field(), e.problem());
   }
+  // One drive-wheel radius: the track modules report drive torques with the drive's own radius.
+  if (const auto rd = r.drive->drive_wheel_radius_m()) r.model.track.drive_wheel_radius_m = *rd;
   r.options.duration_s = s.duration_s;
   r.options.output_interval_s = s.output.interval_s;
   r.options.initial.x_m = s.initial.x_m;

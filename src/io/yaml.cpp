@@ -223,8 +223,9 @@ void YamlReader::enter(std::string_view name, std::string_view, bool) {
   impl_->stack.push_back({impl_->present(n) ? n : YAML::Node(YAML::NodeType::Undefined), {}});
 }
 
+void YamlReader::fields_done() { impl_->check_unknown(impl_->top()); }
+
 void YamlReader::leave() {
-  impl_->check_unknown(impl_->top());
   impl_->stack.pop_back();
   impl_->path.pop();
 }

@@ -101,6 +101,7 @@ class ArchiveBase {
   void group(std::string_view name, T& sub, std::string_view doc = {}) {
     self().enter(name, doc, true);
     sub.visit(self());
+    self().fields_done();  // e.g. unknown keys are reported before cross-field checks
     if constexpr (HasCheck<T>) self().check_group(sub);
     self().leave();
   }
@@ -117,6 +118,7 @@ class ArchiveBase {
   void check_group(const T& sub) {
     sub.check(Context(self().path().current()));
   }
+  void fields_done() {}
 
  private:
   Derived& self() { return static_cast<Derived&>(*this); }

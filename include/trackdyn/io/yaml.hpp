@@ -24,9 +24,10 @@ class YamlReader : public schema::ArchiveBase<YamlReader> {
     try {
       if (!key.empty()) enter(key, {}, true);
       value.visit(*this);
+      if (key.empty()) finish_root();
+      else fields_done();
       if constexpr (schema::HasCheck<T>) check_group(value);
       if (!key.empty()) leave();
-      else finish_root();
     } catch (const ConfigError& e) {
       throw e.with_file(label());
     }
@@ -50,6 +51,7 @@ class YamlReader : public schema::ArchiveBase<YamlReader> {
                   const schema::Spec& spec);
   void enter(std::string_view name, std::string_view doc, bool);
   void leave();
+  void fields_done();  // unknown keys of the current mapping
   bool has_group(std::string_view name, bool present) const;
   const schema::PathStack& path() const;
 
