@@ -60,6 +60,23 @@ target_compile_definitions(trackdyn_cli PRIVATE
   TRACKDYN_INSTALLED_PYTHON_DIR="${CMAKE_INSTALL_FULL_DATADIR}/trackdyn/python"
   TRACKDYN_PYTHON="${TRACKDYN_PYTHON}")
 
+# Python bindings against Debian's own python3 (where apt puts numpy and matplotlib).
+option(TRACKDYN_BUILD_PYTHON "Build the pybind11 module" ON)
+if(TRACKDYN_BUILD_PYTHON AND NOT TRACKDYN_SANITIZE)
+  set(Python3_EXECUTABLE ${TRACKDYN_PYTHON})
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG)
+  if(Python3_FOUND AND pybind11_FOUND)
+    pybind11_add_module(_trackdyn NO_EXTRAS python/bindings.cpp)
+    target_link_libraries(_trackdyn PRIVATE trackdyn trackdyn_warnings)
+    set_target_properties(_trackdyn PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/trackdyn)
+    configure_file(python/trackdyn/__init__.py ${PROJECT_BINARY_DIR}/python/trackdyn/__init__.py COPYONLY)
+    set(TRACKDYN_HAVE_PYTHON ON)
+  else()
+    message(STATUS "trackdyn: python3-dev or pybind11-dev missing, no Python module")
+  endif()
+endif()
+
 if(TRACKDYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

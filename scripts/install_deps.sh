@@ -5,7 +5,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy python3-dev pybind11-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -20,3 +20,9 @@ if(NOT TRACKDYN_SANITIZE)
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 endif()
+
+if(TRACKDYN_HAVE_PYTHON)
+  add_test(NAME python.bindings COMMAND ${TRACKDYN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_bindings.py)
+  set_tests_properties(python.bindings PROPERTIES ENVIRONMENT
+    "TRACKDYN_PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRACKDYN_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples")
+endif()
