@@ -46,8 +46,8 @@ void BM_TrackModuleEvaluate(benchmark::State& state) { run(state, FrictionLaw::L
 void BM_TrackModuleEvaluateSmooth(benchmark::State& state) { run(state, FrictionLaw::Smooth, false); }
 void BM_TrackModuleEvaluatePerWheel(benchmark::State& state) { run(state, FrictionLaw::LinearSaturated, true); }
 
-// Worst case for the load distribution: centre beyond eq. 3.1 validity (lift-off, refit) and a lift
-// that unloads the front wheel completely.
+// Worst case for the load distribution: centre beyond eq. 3.1 validity (rear wheels lift off, refit)
+// and a lift larger than the front wheel can give (limited by the centre, second fit).
 void BM_TrackModuleEvaluateLiftOff(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const TrackModuleParams p = params(n, FrictionLaw::LinearSaturated);

@@ -844,7 +844,7 @@ TEST(TrackModuleValidation, RejectsBadParametersNamingTheField) {
   p = thesis_params(); p.mu_lateral = inf; expect_field(p, "mu_lateral");
   p = thesis_params(); p.drive_wheel_radius_m = inf; expect_field(p, "drive_wheel_radius_m");
   p = thesis_params(); p.regularisation_speed_mps = nan; expect_field(p, "regularisation_speed_mps");
-  p = thesis_params(); p.mu_longitudinal = 0.0; expect_field(p, "mu_longitudinal");
+  p = thesis_params(); p.mu_longitudinal = -1e-9; expect_field(p, "mu_longitudinal");  // 0 is allowed (frictionless)
   p = thesis_params(); p.mu_longitudinal = nan; expect_field(p, "mu_longitudinal");
   p = thesis_params(); p.mu_lateral = -0.5; expect_field(p, "mu_lateral");
   p = thesis_params(); p.front_track_angle_rad = -1 * kDeg; expect_field(p, "front_track_angle_rad");

@@ -100,6 +100,7 @@ TEST(Transient, WithoutFrictionMomentumIsConserved) {
   o.initial.v_mps = 0.4;
   o.initial.yaw_rate_radps = 0.7;
   o.initial.x_m = 2.0;
+  o.stability.max_side_slip_deg = 180.0;  // it spins freely: that is the point here, not a verdict
   const auto p0 = hull_momentum(m, o.initial);
   const double e0 = hull_kinetic_energy(m, o.initial);
   const auto r = simulate(m, d, o, [&](const Sample& s) {

@@ -229,8 +229,14 @@ void validate(const TrackModuleParams& p) {
       throw ConfigError({}, fmt::format("wheel_x_m[{}]", i),
                         "expected positions strictly increasing from rear to front");
   }
-  positive(p.mu_longitudinal, "mu_longitudinal", "a friction coefficient");
-  positive(p.mu_lateral, "mu_lateral", "a friction coefficient");
+  // mu = 0 is allowed here: the frictionless limit is a legitimate check of the hull dynamics
+  // (momentum conservation); terrain files still require mu > 0.
+  const auto non_negative = [](double v, const char* field) {
+    if (!(v >= 0.0) || !std::isfinite(v))
+      throw ConfigError({}, field, fmt::format("expected a friction coefficient >= 0, got {:g}", v));
+  };
+  non_negative(p.mu_longitudinal, "mu_longitudinal");
+  non_negative(p.mu_lateral, "mu_lateral");
   const auto angle = [](double a, const char* field) {
     if (!(a >= 0.0 && a < 0.5 * std::numbers::pi))
       throw ConfigError({}, field, fmt::format("expected an angle in [0, 90) deg, got {:g} deg", a * 180.0 / std::numbers::pi));
