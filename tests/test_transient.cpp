@@ -337,3 +337,13 @@ TEST(Transient, SuspensionSettlesToTheQuasiStaticLoadTransfer) {
   EXPECT_EQ(rest.final_hull.heave_m, 0.0);
   EXPECT_EQ(rest.final_hull.pitch_rad, 0.0);
 }
+
+TEST(Transient, BrakeFactorOneNeverLocksTheDrum) {
+  // Seed 000 sec. 6.2: the brake factor had to exceed a certain value to slow the drum at all.
+  auto run = prepare_run(kScenarios + "stationary_circle_4mps.yaml");
+  run.options.output_interval_s = 0.0;
+  const auto r = simulate(run.model, *run.drive, run.options);
+  EXPECT_TRUE(r.events.empty());
+  EXPECT_LT(std::abs(r.final_hull.yaw_rate_radps), 0.1);
+  EXPECT_GT(run.calibration["stationary_brake_torque_Nm"].get<double>(), 0.0);
+}
