@@ -6,6 +6,6 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$here"
 bash scripts/install_deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$(nproc)"
+cmake --build build -j"$(nproc)" --target trackdyn_cli
 ./build/trackdyn steady examples/vehicles/cvrt.yaml --steer-ratio 1.3:7.5:0.1 --out results/cvrt --plot
 echo "results in $here/results/cvrt/"
