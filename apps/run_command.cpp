@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <numbers>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -67,7 +68,7 @@ void row(fmt::memory_buffer& b, const dyn::PlanarVehicle& m, const dyn::Sample& 
   auto it = std::back_inserter(b);
   const auto& h = s.hull;
   fmt::format_to(it, "{:.6f},{:.6g},{:.6g},{:.7g},{:.7g},{:.7g},{:.7g},{:.6g},{:.7g},{:.6g},{:.6g}", s.t, h.x_m, h.y_m,
-                 h.heading_rad, h.u_mps, h.v_mps, h.yaw_rate_radps, s.side_slip_rad * 180.0 / M_PI,
+                 h.heading_rad, h.u_mps, h.v_mps, h.yaw_rate_radps, s.side_slip_rad * 180.0 / std::numbers::pi,
                  std::hypot(h.u_mps, h.v_mps), s.eval.ax_mps2, s.eval.ay_mps2);
   const double belts[2] = {s.drive.belt_speed_mps.left, s.drive.belt_speed_mps.right};
   const contact::TrackForces* f[2] = {&s.eval.left, &s.eval.right};
@@ -83,7 +84,7 @@ void row(fmt::memory_buffer& b, const dyn::PlanarVehicle& m, const dyn::Sample& 
   }
   const auto nan_blank = [](double v) { return std::isfinite(v) ? fmt::format("{:.7g}", v) : std::string(); };
   fmt::format_to(it, ",{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}", s.eval.load_centre_x_m, s.eval.load_centre_right_x_m, h.heave_m,
-                 h.roll_rad * 180.0 / M_PI, h.pitch_rad * 180.0 / M_PI);
+                 h.roll_rad * 180.0 / std::numbers::pi, h.pitch_rad * 180.0 / std::numbers::pi);
   fmt::format_to(it, ",{},{},{:.7g},{:.7g},{:.7g},{:.7g}", s.mode,
                  nan_blank(s.drive.engine_torque_Nm), s.drive.brake_torque_Nm, s.drive.dissipated_power_W,
                  s.drive.kinetic_energy_J, dyn::hull_kinetic_energy(m, s.hull));
@@ -156,7 +157,7 @@ int run_scenario(const RunOptions& o) {
                                                                : nlohmann::json(nullptr)},
                 {"drive_state", res.final_drive_state},
                 {"drive_mode", prep.drive->mode_name(res.final_mode)}};
-  j["max_side_slip_deg"] = res.max_side_slip_rad * 180.0 / M_PI;
+  j["max_side_slip_deg"] = res.max_side_slip_rad * 180.0 / std::numbers::pi;
   j["regularisation_engaged"] = res.regularisation_engaged;
   j["solver"] = {{"steps", res.steps}, {"rhs_evaluations", res.rhs_evaluations}, {"cpu_s", cpu}, {"rows", rows}};
   if (out) out->write("summary.json", j.dump(2) + "\n");
@@ -172,7 +173,7 @@ int run_scenario(const RunOptions& o) {
       fmt::print("  t = {:8.4f} s  {:<16} yaw rate {:.4f} rad/s, speed {:.3f} m/s\n", e.t, e.what, e.hull.yaw_rate_radps,
                  std::hypot(e.hull.u_mps, e.hull.v_mps));
     fmt::print("  end t = {:.3f} s: yaw rate {:.4f} rad/s, speed {:.3f} m/s, max side-slip {:.2f} deg\n", res.t_end,
-               h.yaw_rate_radps, speed, res.max_side_slip_rad * 180.0 / M_PI);
+               h.yaw_rate_radps, speed, res.max_side_slip_rad * 180.0 / std::numbers::pi);
     fmt::print("  status: {}{}{}\n", dyn::to_string(res.status), res.message.empty() ? "" : ": ", res.message);
     fmt::print("  {} steps, {} RHS evaluations, {:.2f} ms CPU\n", res.steps, res.rhs_evaluations, 1e3 * cpu);
   }

@@ -347,3 +347,30 @@ TEST(Transient, BrakeFactorOneNeverLocksTheDrum) {
   EXPECT_LT(std::abs(r.final_hull.yaw_rate_radps), 0.1);
   EXPECT_GT(run.calibration["stationary_brake_torque_Nm"].get<double>(), 0.0);
 }
+
+TEST(Transient, VerySlowSteadyTurnClosesItsCircleWithoutCreep) {
+  // Belt speeds below the regularisation speed: the vehicle still runs a closed circle - after whole
+  // turns it is back where it started (no creeping drift of the centre). A larger v_reg keeps the
+  // (stiff, regularised) run short; the property does not depend on its value.
+  const auto m = model(go_vehicle(), go_terrain(), {}, LoadTransfer::None, 0.1);
+  const auto d = speeds(0.04, 0.08);
+  std::vector<std::array<double, 2>> at_turns;
+  double prev_heading = 0.0;
+  HullState prev;
+  auto o = options(1.0, 0.06, 0.5);
+  const double r0 = simulate(m, d, options(50.0, 0.06)).final_hull.yaw_rate_radps;
+  ASSERT_GT(r0, 0.0);
+  o.duration_s = 2.2 * 2 * std::numbers::pi / r0;
+  o.integrator.max_step_s = 0.5;
+  simulate(m, d, o, [&](const Sample& s) {
+    const double k = std::floor(s.hull.heading_rad / (2 * std::numbers::pi));
+    if (s.t > 0 && k > std::floor(prev_heading / (2 * std::numbers::pi))) {
+      const double w = (2 * std::numbers::pi * k - prev_heading) / (s.hull.heading_rad - prev_heading);
+      at_turns.push_back({prev.x_m + w * (s.hull.x_m - prev.x_m), prev.y_m + w * (s.hull.y_m - prev.y_m)});
+    }
+    prev_heading = s.hull.heading_rad;
+    prev = s.hull;
+  });
+  ASSERT_EQ(at_turns.size(), 2u);
+  EXPECT_LT(std::hypot(at_turns[1][0] - at_turns[0][0], at_turns[1][1] - at_turns[0][1]), 1e-4);
+}

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <numbers>
 #include <span>
 
 namespace trackdyn::dynamics {
@@ -115,7 +116,7 @@ class Runner {
         res_.status = SimStatus::Unstable;
         res_.message = fmt::format("unstable: CoG side-slip exceeded {:g} deg at t = {:.3f} s (max {:.1f} deg)",
                                    o_.stability.max_side_slip_deg, res_.unstable_since_s,
-                                   res_.max_side_slip_rad * 180.0 / M_PI);
+                                   res_.max_side_slip_rad * 180.0 / std::numbers::pi);
       }
     }
     res_.final_hull = unpack(y);
@@ -169,7 +170,7 @@ class Runner {
     if (speed < o_.stability.min_speed_mps) return;
     const double b = std::abs(side_slip(y));
     res_.max_side_slip_rad = std::max(res_.max_side_slip_rad, b);
-    if (b > o_.stability.max_side_slip_deg * M_PI / 180.0 && res_.unstable_since_s < 0) res_.unstable_since_s = t;
+    if (b > o_.stability.max_side_slip_deg * std::numbers::pi / 180.0 && res_.unstable_since_s < 0) res_.unstable_since_s = t;
   }
 
   void progress(double t) {
