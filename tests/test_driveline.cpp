@@ -647,7 +647,7 @@ TEST(DrivelineConfig, BundledExamplesLoadAndBuild) {
   EXPECT_EQ(m->state_size(), 2u);
   const auto* cl = dynamic_cast<const CletracDrive*>(m.get());
   ASSERT_NE(cl, nullptr);
-  EXPECT_DOUBLE_EQ(cl->brake_capacity_Nm(0.0), 1.3 * 313.0);
+  EXPECT_DOUBLE_EQ(cl->brake_capacity_Nm(0.0), 1.3 * 304.1);
 
   const auto sp = load_drive(dir + "prescribed_speeds_step_turn.yaml");
   const auto ms = make_drive(sp, 0.25);

@@ -3,10 +3,9 @@
 # Manoeuvre of ch. 6: straight running at 4 m/s, then at t = 0 the left steering brake with
 # Mb = kb * Mbs and the engine torque of the stationary circle (brake locked, U = 1.5).
 #
-# ESTIMATED (not published): Mbs = 313 N m and Mm = 125 N m come from trackdyn's steady RMCS model
-# (uniform track load, no centrifugal load transfer) for the Table 6.1 vehicle at U = 1.5 and 4 m/s:
-# F_Lu = -F_Li = 9093 N, Mbs = (Up/Ut)(Mu - Mi), Mm = [Mbs + (Mu + Mi)/Ut]/Um. A transient scenario
-# should replace both by CletracDrive::stationary_torques() of its own stationary solution.
+# Mbs = 304.1 N m and Mm = 167.0 N m are this model's stationary circle at 4 m/s with the drum locked
+# (no load transfer; `trackdyn stationary examples/scenarios/stationary_circle_4mps.yaml`), not
+# published values. The bundled scenarios recompute them (stationary_calibration).
 type: cletrac
 cletrac:
   turn: left
@@ -19,8 +18,8 @@ cletrac:
   brake_factor: 1.3                # kb = 1.3, 1.4, 1.5 in Fig. 6.2
   engine_torque_Nm:
     type: constant
-    value: 125                     # estimated Mm (see above)
+    value: 167.0                   # Mm (see above)
   brake_torque_Nm:
     type: constant
-    value: 313                     # estimated Mbs (see above); applied torque = brake_factor * 313
+    value: 304.1                   # Mbs (see above); applied torque = brake_factor * Mbs
   brake_law: lock_event
