@@ -231,9 +231,6 @@ void add_run_commands(CLI::App& app, int& exit_code) {
   cmd->callback([o, &exit_code] { exit_code = run_scenarios(*o); });
 }
 
-}  // namespace trackdyn::cli
-
-namespace trackdyn::cli {
 namespace {
 struct StudyOptions {
   std::string scenario, out_dir, steps = "0.1,0.03,0.01,0.003,0.001,0.0003,0.0001";

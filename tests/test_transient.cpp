@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "trackdyn/driveline/prescribed.hpp"
@@ -32,6 +33,23 @@ driveline::PrescribedSpeedsDrive speeds(driveline::Schedule left, driveline::Sch
 driveline::PrescribedSpeedsDrive speeds(double left, double right) {
   return speeds(driveline::Schedule::constant(left), driveline::Schedule::constant(right));
 }
+
+// Observer that records the CoG position each time the heading passes a whole turn (interpolated).
+struct WholeTurns {
+  std::vector<std::array<double, 2>> at;
+  double prev_heading = 0.0;
+  HullState prev;
+  void operator()(const Sample& s) {
+    const double turn = 2 * std::numbers::pi;
+    const double k = std::floor(s.hull.heading_rad / turn);
+    if (s.t > 0 && k > std::floor(prev_heading / turn)) {
+      const double w = (turn * k - prev_heading) / (s.hull.heading_rad - prev_heading);
+      at.push_back({prev.x_m + w * (s.hull.x_m - prev.x_m), prev.y_m + w * (s.hull.y_m - prev.y_m)});
+    }
+    prev_heading = s.hull.heading_rad;
+    prev = s.hull;
+  }
+};
 
 SimulationOptions options(double duration, double u0 = 0.0, double interval = 0.0) {
   SimulationOptions o;
@@ -248,18 +266,9 @@ TEST(Transient, SlopeSpiralDriftsDownhillAndTheCogPositionTurnsIt) {
     s.angle_deg = 10.0;
     s.ascent_direction_deg = 90.0;
     const auto m = model(v, go_terrain(), s, LoadTransfer::QuasiStatic);
-    std::vector<std::array<double, 2>> at_turns;  // CoG where the heading passes whole turns
-    double prev_heading = 0.0;
-    HullState prev;
-    simulate(m, speeds(1.0, 1.5), options(120.0, 1.25, 0.01), [&](const Sample& smp) {
-      const double k = std::floor(smp.hull.heading_rad / (2 * std::numbers::pi));
-      if (smp.t > 0 && k > std::floor(prev_heading / (2 * std::numbers::pi))) {
-        const double w = (2 * std::numbers::pi * k - prev_heading) / (smp.hull.heading_rad - prev_heading);
-        at_turns.push_back({prev.x_m + w * (smp.hull.x_m - prev.x_m), prev.y_m + w * (smp.hull.y_m - prev.y_m)});
-      }
-      prev_heading = smp.hull.heading_rad;
-      prev = smp.hull;
-    });
+    WholeTurns turns;
+    simulate(m, speeds(1.0, 1.5), options(120.0, 1.25, 0.01), std::ref(turns));
+    const auto& at_turns = turns.at;
     EXPECT_GE(at_turns.size(), 3u);
     const auto& a = at_turns[1];
     const auto& b = at_turns.back();
@@ -354,23 +363,14 @@ TEST(Transient, VerySlowSteadyTurnClosesItsCircleWithoutCreep) {
   // (stiff, regularised) run short; the property does not depend on its value.
   const auto m = model(go_vehicle(), go_terrain(), {}, LoadTransfer::None, 0.1);
   const auto d = speeds(0.04, 0.08);
-  std::vector<std::array<double, 2>> at_turns;
-  double prev_heading = 0.0;
-  HullState prev;
   auto o = options(1.0, 0.06, 0.5);
   const double r0 = simulate(m, d, options(50.0, 0.06)).final_hull.yaw_rate_radps;
   ASSERT_GT(r0, 0.0);
   o.duration_s = 2.2 * 2 * std::numbers::pi / r0;
   o.integrator.max_step_s = 0.5;
-  simulate(m, d, o, [&](const Sample& s) {
-    const double k = std::floor(s.hull.heading_rad / (2 * std::numbers::pi));
-    if (s.t > 0 && k > std::floor(prev_heading / (2 * std::numbers::pi))) {
-      const double w = (2 * std::numbers::pi * k - prev_heading) / (s.hull.heading_rad - prev_heading);
-      at_turns.push_back({prev.x_m + w * (s.hull.x_m - prev.x_m), prev.y_m + w * (s.hull.y_m - prev.y_m)});
-    }
-    prev_heading = s.hull.heading_rad;
-    prev = s.hull;
-  });
+  WholeTurns turns;
+  simulate(m, d, o, std::ref(turns));
+  const auto& at_turns = turns.at;
   ASSERT_EQ(at_turns.size(), 2u);
   EXPECT_LT(std::hypot(at_turns[1][0] - at_turns[0][0], at_turns[1][1] - at_turns[0][1]), 1e-4);
 }
