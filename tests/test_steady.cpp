@@ -398,3 +398,22 @@ TEST(SteadyCharts, CurvesMeetTheBoundariesAndLinesOfConstantOperatingConditionHa
   for (const auto& row : ch.limit) EXPECT_NEAR(row[1], operating_condition_limit(row[0]), 1e-12);
   for (const auto& row : ch.track) EXPECT_NEAR(track_force(row[1]), row[0], 1e-12);
 }
+
+TEST(SteadyModel, PrescribedPowerWithARadiusOnlyReachableWhenAccelerating) {
+  // R = 1.2 m is below C - beta_i L at constant speed; it becomes reachable once the inner track is
+  // driven hard enough, i.e. at some acceleration - which costs power.
+  const Model m(cvrt(), default_hard_ground());
+  SteadyCase c;
+  c.radius_m = 1.2;
+  c.speed_mps = 3.0;
+  EXPECT_EQ(m.solve(c).status, Status::RadiusUnreachable);  // at a = 0
+  c.available_power_kW = 80.0;
+  const auto low = m.solve(c);
+  EXPECT_EQ(low.status, Status::RadiusUnreachable);
+  EXPECT_NE(low.message.find("cannot hold this turn"), std::string::npos);
+  c.available_power_kW = 250.0;
+  const auto high = m.solve(c);
+  ASSERT_TRUE(high.ok()) << high.message;
+  EXPECT_NEAR(high.power_required_W, 250e3, 1e-6 * 250e3);
+  EXPECT_GT(high.acceleration_mps2, 0.0);
+}

@@ -395,12 +395,29 @@ SteadyResult Model::solve_for_power(const SteadyCase& c) const {
         P / 1e3, a_hi, top.power_required_W / 1e3);
     return r;
   }
-  const SteadyResult bottom = evaluate(c, a_lo);
-  if (!top.ok() || !bottom.ok()) return top.ok() ? bottom : top;  // e.g. radius unreachable
-  if (bottom.power_required_W > P) return bottom;  // cannot happen for P >= 0: braking power is negative
+  if (!top.ok()) return top;  // e.g. the radius is unreachable even at the largest acceleration
+  // A prescribed radius becomes reachable as the acceleration grows (beta_i rises, so C - beta_i L
+  // falls): move the lower end of the bracket up to where it is.
+  double lo = a_lo;
+  SteadyResult bottom = evaluate(c, lo);
+  if (!bottom.ok()) {
+    double hi = a_hi;
+    for (int i = 0; i < 60 && hi - lo > 1e-12 * (1.0 + std::abs(hi)); ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (evaluate(c, mid).ok() ? hi : lo) = mid;
+    }
+    lo = hi;
+    bottom = evaluate(c, lo);
+  }
+  if (bottom.power_required_W > P) {  // even the least acceleration at which the turn exists needs more power
+    bottom.status = Status::RadiusUnreachable;
+    bottom.message = fmt::format("{:g} kW cannot hold this turn: it needs at least {:.1f} kW (at a = {:.3f} m/s^2)",
+                                 P / 1e3, bottom.power_required_W / 1e3, lo);
+    return bottom;
+  }
   boost::uintmax_t iters = 100;
   const auto [a0, a1] = boost::math::tools::toms748_solve(
-      excess, a_lo, a_hi, bottom.power_required_W - P, top.power_required_W - P,
+      excess, lo, a_hi, bottom.power_required_W - P, top.power_required_W - P,
       boost::math::tools::eps_tolerance<double>(45), iters);
   SteadyResult r = evaluate(c, 0.5 * (a0 + a1));
   r.iterations = static_cast<int>(iters);
