@@ -18,8 +18,11 @@ PlanarVehicle make_planar_vehicle(const Vehicle& vehicle, const Terrain& terrain
   m.track = contact::make_track_module_params(vehicle, terrain, law, regularisation_speed_mps);
   if (!(vehicle.yaw_radius_of_gyration_m > 0.0))
     throw ConfigError({}, "vehicle.yaw_radius_of_gyration_m", "the transient model needs a yaw radius of gyration > 0 m");
-  if (!(slope.angle_deg >= 0.0 && slope.angle_deg < 90.0) || !std::isfinite(slope.ascent_direction_deg))
-    throw ConfigError({}, "slope.angle_deg", fmt::format("expected [0, 90) deg, got {}", slope.angle_deg));
+  try {
+    schema::validate(slope);  // the same ranges as in scenario files
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.file(), "slope." + e.field(), e.problem());
+  }
   m.mass_kg = vehicle.mass_kg;
   m.yaw_inertia_kgm2 = vehicle.mass_kg * vehicle.yaw_radius_of_gyration_m * vehicle.yaw_radius_of_gyration_m;
   m.cog_x_m = vehicle.cog.x_m;

@@ -76,7 +76,7 @@ struct HullEvaluation {
   double load_left_N = 0, load_right_N = 0;  // normal load per track
   double load_centre_x_m = 0;                // resultant of each track's load, from its contact centre, + forward
   double load_centre_right_x_m = 0;          // the right track's (differs from the left's only with suspension)
-  int load_iterations = 0;                   // fixed-point iterations of the quasi-static transfer
+  int load_iterations = 0;                   // track-module evaluation passes (load transfer, wheel lift)
   bool track_unloaded = false;               // one track's load reached zero (tip-over onset)
 };
 

@@ -93,7 +93,6 @@ struct SimulationResult {
   double max_side_slip_rad = 0;
   double unstable_since_s = -1;  // first time the stability limit was exceeded, or -1
   bool regularisation_engaged = false;  // some wheel slid slower than the regularisation speed
-  double max_kinetic_energy_rise_J = 0;  // diagnostics for drive-disengaged checks
 };
 
 using SampleObserver = std::function<void(const Sample&)>;
