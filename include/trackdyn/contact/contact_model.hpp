@@ -1,0 +1,61 @@
+#pragma once
+// The contact-model interface: one track's ground contact as a force element, like a tyre model.
+// A contact model is a function of
+//     track kinematics + normal load + parameters (+ its own states, if it has any)
+//       -> forces, moment, state derivatives, per-wheel diagnostics.
+// It is immutable; its states (if any) live in the caller's state vector: the caller passes the
+// track's slice `x` (size state_size()) and receives its derivatives in `dxdt`. Stateless models
+// (the seed-000 track module) have state_size() == 0 and ignore both spans.
+//
+// Track axes: origin at the contact mid-point C, x forward along the track, y to the left, z up.
+// Forces are those the ground exerts on the track. Adding a contact model: docs/architecture.md.
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+#include "trackdyn/contact/track_module.hpp"
+#include "trackdyn/core/variables.hpp"
+
+namespace trackdyn::contact {
+
+class ContactModel {
+ public:
+  virtual ~ContactModel() = default;
+
+  // Registry name ("track_module", "bristle", "shear_cells", ...).
+  virtual std::string_view name() const = 0;
+  // Geometry and friction every contact model shares (road-wheel positions, mu, free-span angles,
+  // drive-wheel radius, regularisation speed); the hull uses it for load placement and wheel lift.
+  virtual const TrackModuleParams& geometry() const = 0;
+  // Internal states of one track (names and units, per track); empty for stateless models.
+  virtual const VariableList& state_variables() const;
+  std::size_t state_size() const { return state_variables().size(); }
+  // Initial internal state (undeformed contact). Default: zeros.
+  virtual void initial_state(std::span<double> x) const;
+  // Forces on one track. `wheels` (optional, size geometry().wheel_x_m.size()) gets per-wheel forces.
+  // Must be pure: the same arguments give the same result, nothing is remembered between calls.
+  virtual TrackForces evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
+                               std::span<double> dxdt, WheelForce* wheels = nullptr) const = 0;
+  // Elastic energy stored in the contact (J) for energy balances; 0 for rigid-friction models.
+  virtual double stored_energy_J(std::span<const double> /*x*/, const TrackLoad& /*load*/) const { return 0.0; }
+
+ protected:
+  ContactModel() = default;
+  ContactModel(const ContactModel&) = default;
+  ContactModel& operator=(const ContactModel&) = default;
+};
+
+// The seed-000 track module as a (stateless) contact model: forwards to contact::evaluate().
+class TrackModuleContact final : public ContactModel {
+ public:
+  explicit TrackModuleContact(TrackModuleParams p);
+  std::string_view name() const override { return "track_module"; }
+  const TrackModuleParams& geometry() const override { return p_; }
+  TrackForces evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
+                       std::span<double> dxdt, WheelForce* wheels = nullptr) const override;
+
+ private:
+  TrackModuleParams p_;
+};
+
+}  // namespace trackdyn::contact

@@ -1,0 +1,104 @@
+#pragma once
+// The one interface every transient model implements (planar vehicle, soft-terrain ride model, ...).
+// In the spirit of MuJoCo's mjModel/mjData and Drake's System/Context:
+//  * a `Model` is immutable once built: parameters, declared states/inputs/outputs, equations;
+//  * everything that changes during a run lives outside it: the continuous state vector x and the
+//    discrete mode (owned by the integrator, see sim::Simulator), and a model-specific `ModelData`
+//    (inputs set from outside, memory such as soil compaction, scratch buffers).
+//
+// Contract (what sim::Simulator relies on):
+//  * derivatives(), event_functions(), outputs() must not change memory in ModelData: they are called
+//    on trial states that may be rejected. Scratch buffers may be used.
+//  * after_step() is called once per *accepted* step (and after every event/breakpoint restart) with the
+//    accepted state: the only place memory may change.
+//  * within one mode, derivatives() is smooth in (t, x); the discontinuities are the events (a g_k
+//    falling from > 0 to <= 0, located by the integrator) and breakpoints() (times where an input jumps).
+//  * handle_event() / resolve_mode() may switch the mode and project the state (a locking drum is set
+//    to exactly zero speed); resolve_mode() is idempotent.
+//  * monitor() is called at every accepted step and output instant; it records a physical verdict
+//    (spin-out, tip-over); it never stops the run.
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "trackdyn/core/variables.hpp"
+
+namespace trackdyn::sim {
+
+// What handle_event() / resolve_mode() did; `what` is shown in event lists ("brake locked").
+struct ModeChange {
+  bool changed = false;
+  int from = 0, to = 0;
+  std::string what;
+};
+
+// The physical verdict of a run, kept by monitor().
+struct Verdict {
+  bool unstable = false;
+  double since_s = -1.0;       // first time a limit was exceeded, -1 if never
+  std::string reason;          // "CoG side-slip exceeded 30 deg", ...
+  double indicator_max = 0.0;  // the monitored quantity's largest value (e.g. side-slip in deg)
+  std::string indicator;       // its name and unit, e.g. "max_side_slip_deg"
+};
+
+// Mutable per-run data besides the integrated state. Models derive their own (memory, scratch).
+class ModelData {
+ public:
+  virtual ~ModelData() = default;
+  // Values of the declared inputs; NaN means "not set: use the model's own schedule".
+  std::vector<double> inputs;
+};
+
+class Model {
+ public:
+  virtual ~Model() = default;
+
+  // Registry name: "planar", "ride", ...
+  virtual std::string_view name() const = 0;
+  // Declared continuous states (x), in order; slices of this list are the model's parts.
+  virtual const VariableList& state_variables() const = 0;
+  // Declared outputs (one value each per output instant), in order.
+  virtual const VariableList& output_variables() const = 0;
+  // Declared inputs that can be changed between steps from outside (NaN = model's own schedule).
+  virtual const VariableList& input_variables() const;
+  // Number of event functions (constant for a model).
+  virtual std::size_t event_count() const { return 0; }
+
+  // Fresh data for one run (inputs sized and NaN).
+  virtual std::unique_ptr<ModelData> make_data() const;
+  // Initial state (size state_variables().size()) and provisional mode (resolve_mode follows at t0).
+  virtual void initial_state(ModelData& data, std::span<double> x, int& mode) const = 0;
+  // dx/dt at (t, x) in `mode`.
+  virtual void derivatives(double t, std::span<const double> x, int mode, ModelData& data,
+                           std::span<double> dxdt) const = 0;
+  // Event functions, g.size() == event_count(); event k fires when g_k falls from > 0 to <= 0.
+  virtual void event_functions(double t, std::span<const double> x, int mode, ModelData& data,
+                               std::span<double> g) const;
+  // Applies event k located at t (state at the crossing).
+  virtual ModeChange handle_event(std::size_t k, double t, std::span<double> x, int& mode, ModelData& data) const;
+  // Makes the mode consistent with (t, x): at the start and after every breakpoint or input change.
+  virtual ModeChange resolve_mode(double t, std::span<double> x, int& mode, ModelData& data) const;
+  // Times where an input jumps or kinks, increasing.
+  virtual std::vector<double> breakpoints() const { return {}; }
+  // Called once per accepted step: the only place where memory in `data` may change.
+  virtual void after_step(double /*t*/, std::span<const double> /*x*/, int /*mode*/, ModelData& /*data*/) const {}
+  // Output values (size output_variables().size()) at (t, x).
+  virtual void outputs(double t, std::span<const double> x, int mode, ModelData& data, std::span<double> y) const = 0;
+  // Physical verdict (spin-out, ...), updated at accepted steps and output instants.
+  virtual void monitor(double /*t*/, std::span<const double> /*x*/, int /*mode*/, ModelData& /*data*/,
+                       Verdict& /*verdict*/) const {}
+  // Readable name of a discrete mode (outputs with unit "mode" are written with it).
+  virtual std::string_view mode_name(int mode) const;
+  // A one-line description of the state for failure messages ("u 3.2 m/s, r 0.4 rad/s, ...").
+  virtual std::string describe_state(std::span<const double> x, int mode) const;
+
+ protected:
+  Model() = default;
+  Model(const Model&) = default;
+  Model& operator=(const Model&) = default;
+};
+
+}  // namespace trackdyn::sim

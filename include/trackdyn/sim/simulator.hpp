@@ -1,0 +1,142 @@
+#pragma once
+// The one integrator layer every transient model runs on, and its step API.
+//
+//   sim::Simulator s(model, integrator_options);
+//   s.initialize();                       // model's initial state at t = 0, mode resolved
+//   while (...) { s.set_input("left_belt_speed_mps", v); s.advance_to(s.time() + 1e-3); read s.outputs(); }
+//
+// `simulate()` is built on the same calls. Methods: Boost.Odeint Dormand-Prince 5(4) with error control
+// and dense output, or fixed-step classical RK4 (step-size studies). Events are located by one routine
+// for all methods (Boost.Math TOMS 748 on the dense output / on the RK4 step); breakpoints are hit
+// exactly. Numerical failures (step collapse, non-finite state, work budget) are a status with time and
+// state, never an exception; misuse of the API (bad options, unknown input name) throws ConfigError.
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "trackdyn/core/schema.hpp"
+#include "trackdyn/sim/model.hpp"
+
+namespace trackdyn::sim {
+
+enum class IntegrationMethod { Dopri5, FixedRk4 };
+
+struct IntegratorOptions {
+  IntegrationMethod method = IntegrationMethod::Dopri5;
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-8;
+  double max_step_s = 0.05;
+  double fixed_step_s = 1e-3;  // FixedRk4 only
+  // Guards: a run that would exceed them ends as an integrator failure with time, state and cause.
+  double min_step_s = 1e-12;     // dopri5: a step collapsing below this is a failure
+  int max_steps = 20000000;     // accepted + rejected steps over the whole run
+  double max_wall_time_s = 600;  // wall-clock budget of one run
+
+  template <class V>
+  void visit(V& v) {
+    v.choice("method", method, {{"dopri5", IntegrationMethod::Dopri5}, {"fixed_rk4", IntegrationMethod::FixedRk4}},
+             {.doc = "dopri5: adaptive Dormand-Prince 5(4) with dense output; fixed_rk4: classical RK4, fixed step"});
+    v.field("relative_tolerance", relative_tolerance, {.doc = "dopri5 relative error per step", .min = 1e-14, .max = 0.1});
+    v.field("absolute_tolerance", absolute_tolerance, {.doc = "dopri5 absolute error per step (state units)", .min = 1e-16, .max = 1.0});
+    v.field("max_step_s", max_step_s, {.unit = "s", .doc = "largest step dopri5 may take", .min = 1e-6, .max = 10.0});
+    v.field("fixed_step_s", fixed_step_s, {.unit = "s", .doc = "step of fixed_rk4", .min = 1e-6, .max = 1.0});
+    v.field("min_step_s", min_step_s, {.unit = "s", .doc = "dopri5 step below which the run fails (step collapse)",
+                                       .min = 1e-15, .max = 1e-3});
+    v.field("max_steps", max_steps, {.doc = "most integrator steps (accepted + rejected) of one run", .min = 1.0, .max = 1e9});
+    v.field("max_wall_time_s", max_wall_time_s,
+            {.unit = "s", .doc = "wall-clock budget of one run; beyond it the run fails", .min = 0.0, .max = 86400.0,
+             .min_open = true});
+  }
+};
+
+enum class Status {
+  Completed,         // reached the end time; the verdict is stable
+  Unstable,          // reached the end time, but the model's monitor judged it unstable (spin-out, ...)
+  IntegratorFailed,  // step collapse, non-finite state or work budget: time and state are in the message
+};
+const char* to_string(Status s);
+
+struct Event {
+  double t = 0;
+  std::string what;  // "brake locked", "input changed", ...
+  std::vector<double> x;
+  int mode = 0;
+};
+
+struct Stats {
+  long steps = 0, rejected_steps = 0, rhs_evaluations = 0;
+};
+
+// Called at every output instant with the declared outputs (model.output_variables() order).
+using SampleObserver = std::function<void(double t, int mode, std::span<const double> outputs)>;
+using ProgressObserver = std::function<void(double fraction)>;
+
+class Simulator {
+ public:
+  // The model must outlive the simulator. `data` defaults to model.make_data().
+  Simulator(const Model& model, const IntegratorOptions& options, std::unique_ptr<ModelData> data = nullptr);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  // Starts at t0 from the model's initial state (or x0 and mode), resolves the mode, records t0.
+  void initialize(double t0 = 0.0);
+  void initialize(double t0, std::span<const double> x0, int mode);
+  // Integrates to t_end (>= time()). Returns false once the run has failed (then status() and
+  // message() say why; time() and state() are where it failed). Output instants on the sampling grid
+  // inside (time(), t_end] are passed to the observer.
+  bool advance_to(double t_end);
+
+  // Output instants every `interval_s` (0: none on a grid) plus events; `horizon_s` bounds the grid.
+  void set_sampling(double interval_s, SampleObserver observer);
+  void set_progress(ProgressObserver observer, double horizon_s);
+  // Changes an input from now on (NaN: back to the model's schedule); the integration restarts here.
+  void set_input(std::string_view name, double value);
+  void set_input(std::size_t index, double value);
+  // Emits one sample at the current time (the end of a run).
+  void emit_sample();
+
+  double time() const;
+  std::span<const double> state() const;
+  int mode() const;
+  std::vector<double> outputs();  // at the current time
+  double output(std::string_view name);
+  const Model& model() const;
+  ModelData& data();
+
+  Status status() const;  // Completed/Unstable from the verdict unless the integrator failed
+  const std::string& message() const;
+  const Verdict& verdict() const;
+  const std::vector<Event>& events() const;
+  const Stats& stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct SimulationOptions {
+  double duration_s = 10.0;
+  double output_interval_s = 0.01;  // 0: no samples except t = 0, events and the end
+  IntegratorOptions integrator;
+};
+
+struct SimulationResult {
+  Status status = Status::Completed;
+  std::string message;
+  double t_end = 0;
+  std::vector<double> final_state;
+  int final_mode = 0;
+  std::vector<Event> events;
+  Stats stats;
+  Verdict verdict;
+};
+
+// Runs `model` from its initial state to duration_s. Samples at t = 0, k * interval, events and the end.
+SimulationResult simulate(const Model& model, const SimulationOptions& options, const SampleObserver& on_sample = {},
+                          const ProgressObserver& on_progress = {}, std::unique_ptr<ModelData> data = nullptr);
+
+}  // namespace trackdyn::sim
