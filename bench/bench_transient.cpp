@@ -30,11 +30,9 @@ BENCHMARK(BM_BrakeTurn10s)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisec
 
 // Road-wheel count: the same manoeuvre with n wheels per track.
 static void BM_BrakeTurnWheels(benchmark::State& state) {
-  auto& run = brake_turn();
-  auto model = run.model;
-  const int n = static_cast<int>(state.range(0));
-  model.track.wheel_x_m.clear();
-  for (int q = 0; q < n; ++q) model.track.wheel_x_m.push_back(1.6 * (static_cast<double>(q) / (n - 1) - 0.5));
+  const auto run = dynamics::prepare_run(TRACKDYN_EXAMPLES_DIR "/scenarios/brake_turn_kb1.3.yaml",
+                                         {"vehicle.track.road_wheels.count=" + std::to_string(state.range(0))});
+  const auto& model = run.model;
   auto opt = run.options;
   opt.output_interval_s = 0.0;
   for (auto _ : state) {

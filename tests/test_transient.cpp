@@ -20,8 +20,8 @@ Vehicle go_vehicle() { return load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerb
 Terrain go_terrain() { return load_terrain(TRACKDYN_EXAMPLES_DIR "/terrain/gerbert_olsson_1982.yaml"); }
 
 PlanarVehicle model(const Vehicle& v = go_vehicle(), const Terrain& t = go_terrain(), Slope slope = {},
-                    LoadTransfer lt = LoadTransfer::None, double vreg = 0.01) {
-  return make_planar_vehicle(v, t, slope, lt, contact::FrictionLaw::LinearSaturated, vreg);
+                    LoadTransfer lt = LoadTransfer::None, double vreg = 0.01, const ContactFactory& contact = {}) {
+  return make_planar_vehicle(v, t, slope, lt, contact::FrictionLaw::LinearSaturated, vreg, {}, contact);
 }
 
 driveline::PrescribedSpeedsDrive speeds(driveline::Schedule left, driveline::Schedule right) {
@@ -110,9 +110,11 @@ TEST(Transient, VerySlowTurnDoesNotCreepAfterStopping) {
 }
 
 TEST(Transient, WithoutFrictionMomentumIsConserved) {
-  auto m = model();
-  m.track.mu_longitudinal = 0.0;
-  m.track.mu_lateral = 0.0;
+  // Terrain files need mu > 0; the contact model itself accepts mu = 0.
+  const auto m = model(go_vehicle(), go_terrain(), {}, LoadTransfer::None, 0.01, [](contact::TrackModuleParams p) {
+    p.mu_longitudinal = p.mu_lateral = 0.0;
+    return std::make_shared<const contact::TrackModuleContact>(p);
+  });
   const auto d = speeds(1.0, 3.0);
   auto o = options(5.0, 3.0, 0.1);
   o.initial.v_mps = 0.4;
@@ -301,21 +303,28 @@ TEST(Transient, BadScenarioInputsAreConfigErrors) {
 }
 
 TEST(Transient, IntegratorFailureIsAStatusWithTimeAndState) {
-  auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml");
-  run.options.integrator.method = IntegrationMethod::FixedRk4;
-  run.options.integrator.fixed_step_s = 1.0;  // far beyond the stability limit of the friction law
-  run.model.track.regularisation_speed_mps = 1e-6;
+  // A step budget far too small for the run: the integrator layer must stop with a failure status that
+  // names the time and the state, and keep the samples written before it.
+  auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml", {"integrator.max_steps=20"});
   int samples = 0;
-  run.options.output_interval_s = 1.0;
+  run.options.output_interval_s = 0.01;
   const auto r = simulate(run.model, *run.drive, run.options, [&](const Sample&) { ++samples; });
-  if (r.status == SimStatus::IntegratorFailed) {
-    EXPECT_NE(r.message.find("t = "), std::string::npos);
-    EXPECT_NE(r.message.find("state:"), std::string::npos);
-    EXPECT_GE(samples, 1);  // what was written before the failure stays
-  } else {
-    // Coulomb friction saturates, so a huge step may also just give a poor, finite answer
-    EXPECT_TRUE(std::isfinite(r.final_hull.x_m));
-  }
+  ASSERT_EQ(r.status, SimStatus::IntegratorFailed);
+  EXPECT_NE(r.message.find("step budget"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("t = "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("state at"), std::string::npos) << r.message;
+  EXPECT_GT(r.t_end, 0.0);
+  EXPECT_LT(r.t_end, run.options.duration_s);
+  EXPECT_GE(samples, 1);  // what was written before the failure stays
+}
+
+TEST(Transient, FixedStepBlowUpIsAnIntegratorFailureNotASpinOut) {
+  // Fixed RK4 with a 1 s step on the brake turn diverges: that is a numerical failure, not physics.
+  auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml",
+                         {"integrator.method=fixed_rk4", "integrator.fixed_step_s=1"});
+  const auto r = simulate(run.model, *run.drive, run.options);
+  EXPECT_EQ(r.status, SimStatus::IntegratorFailed) << r.message;
+  EXPECT_NE(r.message.find("fixed step"), std::string::npos) << r.message;
 }
 
 TEST(Transient, SuspensionSettlesToTheQuasiStaticLoadTransfer) {

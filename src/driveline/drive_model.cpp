@@ -17,6 +17,12 @@ void expect_size(const DriveModel& m, std::string_view what, std::size_t got, st
 }
 }  // namespace
 
+VariableList DriveModel::do_state_variables() const {
+  VariableList v;
+  for (std::size_t k = 0; k < do_state_size(); ++k) v.push_back({"drive_state" + std::to_string(k), "-", "drive state"});
+  return v;
+}
+
 DriveState DriveModel::initial_state(double v0_mps) const {
   if (!std::isfinite(v0_mps)) throw ConfigError({}, "v0_mps", fmt::format("expected a finite speed, got {}", v0_mps));
   DriveState s = do_initial_state(v0_mps);

@@ -28,8 +28,13 @@ PrescribedSpeedsDrive::PrescribedSpeedsDrive(PrescribedSpeedsParams p, std::opti
 
 DriveState PrescribedSpeedsDrive::do_initial_state(double) const { return {}; }
 
-SidePair PrescribedSpeedsDrive::do_belt_speeds(double t, StateRef) const {
-  return {p_.left_belt_speed_mps.value(t), p_.right_belt_speed_mps.value(t)};
+SidePair PrescribedSpeedsDrive::do_belt_speeds(double t, StateRef s) const {
+  return {s.input_or(0, p_.left_belt_speed_mps.value(t)), s.input_or(1, p_.right_belt_speed_mps.value(t))};
+}
+
+VariableList PrescribedSpeedsDrive::do_input_variables() const {
+  return {{"left_belt_speed_mps", "m/s", "left belt speed; overrides the schedule while set"},
+          {"right_belt_speed_mps", "m/s", "right belt speed; overrides the schedule while set"}};
 }
 
 DriveOutputs PrescribedSpeedsDrive::do_outputs(double t, StateRef s, SidePair f) const {
@@ -63,10 +68,20 @@ SidePair PrescribedTorquesDrive::do_belt_speeds(double, StateRef s) const {
   return {s.x[kLeft] * r_, s.x[kRight] * r_};
 }
 
-void PrescribedTorquesDrive::do_derivatives(double t, StateRef, SidePair f, std::span<double> dxdt) const {
+void PrescribedTorquesDrive::do_derivatives(double t, StateRef s, SidePair f, std::span<double> dxdt) const {
   const double J = p_.wheel_inertia_kgm2;
-  dxdt[kLeft] = (p_.left_torque_Nm.value(t) - f.left * r_) / J;
-  dxdt[kRight] = (p_.right_torque_Nm.value(t) - f.right * r_) / J;
+  dxdt[kLeft] = (s.input_or(0, p_.left_torque_Nm.value(t)) - f.left * r_) / J;
+  dxdt[kRight] = (s.input_or(1, p_.right_torque_Nm.value(t)) - f.right * r_) / J;
+}
+
+VariableList PrescribedTorquesDrive::do_state_variables() const {
+  return {{"left_wheel_speed_radps", "rad/s", "left drive-wheel angular speed"},
+          {"right_wheel_speed_radps", "rad/s", "right drive-wheel angular speed"}};
+}
+
+VariableList PrescribedTorquesDrive::do_input_variables() const {
+  return {{"left_torque_Nm", "N m", "left drive-wheel torque; overrides the schedule while set"},
+          {"right_torque_Nm", "N m", "right drive-wheel torque; overrides the schedule while set"}};
 }
 
 DriveOutputs PrescribedTorquesDrive::do_outputs(double t, StateRef s, SidePair f) const {
@@ -76,7 +91,7 @@ DriveOutputs PrescribedTorquesDrive::do_outputs(double t, StateRef s, SidePair f
   o.wheel_speed_radps = {wl, wr};
   o.wheel_torque_Nm = {f.left * r_, f.right * r_};
   o.track_power_W = f.left * o.belt_speed_mps.left + f.right * o.belt_speed_mps.right;
-  o.source_power_W = p_.left_torque_Nm.value(t) * wl + p_.right_torque_Nm.value(t) * wr;
+  o.source_power_W = s.input_or(0, p_.left_torque_Nm.value(t)) * wl + s.input_or(1, p_.right_torque_Nm.value(t)) * wr;
   o.kinetic_energy_J = 0.5 * p_.wheel_inertia_kgm2 * (wl * wl + wr * wr);
   return o;
 }

@@ -13,9 +13,14 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 }
 
 PlanarVehicle make_planar_vehicle(const Vehicle& vehicle, const Terrain& terrain, const Slope& slope,
-                                  LoadTransfer load_transfer, contact::FrictionLaw law, double regularisation_speed_mps) {
+                                  LoadTransfer load_transfer, contact::FrictionLaw law, double regularisation_speed_mps,
+                                  std::optional<double> drive_wheel_radius_m, const ContactFactory& contact) {
   PlanarVehicle m;
   m.track = contact::make_track_module_params(vehicle, terrain, law, regularisation_speed_mps);
+  if (drive_wheel_radius_m) m.track.drive_wheel_radius_m = *drive_wheel_radius_m;
+  m.contact = contact ? contact(m.track) : std::make_shared<const contact::TrackModuleContact>(m.track);
+  if (!m.contact) throw ConfigError({}, "contact", "the contact factory returned no model");
+  m.track = m.contact->geometry();  // one description of the geometry: the contact model's
   if (!(vehicle.yaw_radius_of_gyration_m > 0.0))
     throw ConfigError({}, "vehicle.yaw_radius_of_gyration_m", "the transient model needs a yaw radius of gyration > 0 m");
   try {
@@ -76,7 +81,8 @@ std::array<double, 2> hull_forces(const PlanarVehicle& m, const TrackPlacement& 
 //   m z'' = sum F_z,s - N,   I_xx phi'' = sum y_s F_z,s + h sum F_y,   I_yy theta'' = sum P_s - h sum F_x + x_cog sum F_z,s
 HullEvaluation evaluate_suspended(const PlanarVehicle& m, const HullState& s, const TrackPlacement& tp,
                                   const contact::TrackKinematics& kl, const contact::TrackKinematics& kr, double gx,
-                                  double gy, double N, contact::WheelForce* wheels_left, contact::WheelForce* wheels_right) {
+                                  double gy, double N, const ContactStates& cs, contact::WheelForce* wheels_left,
+                                  contact::WheelForce* wheels_right) {
   HullEvaluation e;
   const double gl_static = 0.5 * N + N * m.cog_y_m / m.gauge_m, gr_static = N - gl_static;
   const double y[2] = {tp.y_left_m, tp.y_right_m};
@@ -99,8 +105,8 @@ HullEvaluation evaluate_suspended(const PlanarVehicle& m, const HullState& s, co
   const bool lift = m.track.front_track_angle_rad > 0.0 || m.track.rear_track_angle_rad > 0.0;
   double tl = 0.0, tr = 0.0;
   for (int it = 0; it < 40; ++it) {
-    e.left = contact::evaluate(m.track, kl, {fz[0], xc[0], tl}, wheels_left);
-    e.right = contact::evaluate(m.track, kr, {fz[1], xc[1], tr}, wheels_right);
+    e.left = m.contact->evaluate(kl, {fz[0], xc[0], tl}, cs.left, cs.dleft, wheels_left);
+    e.right = m.contact->evaluate(kr, {fz[1], xc[1], tr}, cs.right, cs.dright, wheels_right);
     ++e.load_iterations;
     if (!lift || std::abs(e.left.longitudinal_N - tl) + std::abs(e.right.longitudinal_N - tr) <= 1e-9 * N) break;
     tl = e.left.longitudinal_N;
@@ -121,6 +127,16 @@ HullEvaluation evaluate_suspended(const PlanarVehicle& m, const HullState& s, co
 
 HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveline::SidePair belt,
                              contact::WheelForce* wheels_left, contact::WheelForce* wheels_right) {
+  if (m.contact && m.contact->state_size() > 0)
+    throw ConfigError({}, "contact", fmt::format("contact model '{}' has states: pass them to evaluate_hull",
+                                                 m.contact->name()));
+  return evaluate_hull(m, s, belt, ContactStates{}, wheels_left, wheels_right);
+}
+
+HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveline::SidePair belt,
+                             const ContactStates& cs, contact::WheelForce* wheels_left,
+                             contact::WheelForce* wheels_right) {
+  if (!m.contact) throw ConfigError({}, "contact", "planar vehicle without a contact model (use make_planar_vehicle)");
   HullEvaluation e;
   const TrackPlacement tp = track_placement(m);
   const double g = m.gravity_mps2;
@@ -135,7 +151,7 @@ HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveli
   contact::TrackKinematics kl{s.u_mps - r * tp.y_left_m, s.v_mps + r * tp.x_m, r, belt.left};
   contact::TrackKinematics kr{s.u_mps - r * tp.y_right_m, s.v_mps + r * tp.x_m, r, belt.right};
 
-  if (m.load_transfer == LoadTransfer::Suspension) return evaluate_suspended(m, s, tp, kl, kr, gx, gy, N, wheels_left, wheels_right);
+  if (m.load_transfer == LoadTransfer::Suspension) return evaluate_suspended(m, s, tp, kl, kr, gx, gy, N, cs, wheels_left, wheels_right);
   const bool transfer = m.load_transfer == LoadTransfer::QuasiStatic;
   const bool lift = m.track.front_track_angle_rad > 0.0 || m.track.rear_track_angle_rad > 0.0;
   double tension_l = 0.0, tension_r = 0.0;
@@ -152,8 +168,8 @@ HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveli
     e.load_left_N = std::clamp(0.5 * N + dl, 0.0, N);
     e.load_right_N = N - e.load_left_N;
     e.track_unloaded = e.load_left_N <= 0.0 || e.load_right_N <= 0.0;
-    e.left = contact::evaluate(m.track, kl, {e.load_left_N, e.load_centre_x_m, tension_l}, wheels_left);
-    e.right = contact::evaluate(m.track, kr, {e.load_right_N, e.load_centre_x_m, tension_r}, wheels_right);
+    e.left = m.contact->evaluate(kl, {e.load_left_N, e.load_centre_x_m, tension_l}, cs.left, cs.dleft, wheels_left);
+    e.right = m.contact->evaluate(kr, {e.load_right_N, e.load_centre_x_m, tension_r}, cs.right, cs.dright, wheels_right);
     const auto [Fx, Fy] = hull_forces(m, tp, kl, kr, e);
     ++e.load_iterations;
     return std::array<double, 2>{Fx / m.mass_kg + gx, Fy / m.mass_kg + gy};

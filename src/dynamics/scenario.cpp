@@ -84,9 +84,17 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
   const std::string terrain_file = resolve(scenario_file, s.terrain_file);
   r.vehicle = load_vehicle(vehicle_file, veh);
   r.terrain = load_terrain(terrain_file, ter);
+  // The drive first: its drive-wheel radius (when it has one) is the model's, so the built model is
+  // never patched afterwards.
+  std::optional<double> drive_radius;
+  try {
+    drive_radius = driveline::make_drive(s.drive, r.vehicle.track.sprocket_radius_m)->drive_wheel_radius_m();
+  } catch (const ConfigError& e) {
+    throw ConfigError(scenario_file, "drive." + e.field(), e.problem());
+  }
   try {
     r.model = make_planar_vehicle(r.vehicle, r.terrain, s.slope, s.load_transfer, s.contact.law,
-                                  s.contact.regularisation_speed_mps);
+                                  s.contact.regularisation_speed_mps, drive_radius);
   } catch (const ConfigError& e) {
     const bool in_vehicle = e.field().rfind("vehicle.", 0) == 0, in_terrain = e.field().rfind("terrain.", 0) == 0;
     throw e.with_file(in_vehicle ? vehicle_file : in_terrain ? terrain_file : scenario_file);
@@ -130,8 +138,6 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
   } catch (const ConfigError& e) {
     throw ConfigError(scenario_file, "drive." + e.field(), e.problem());
   }
-  // One drive-wheel radius: the track modules report drive torques with the drive's own radius.
-  if (const auto rd = r.drive->drive_wheel_radius_m()) r.model.track.drive_wheel_radius_m = *rd;
   r.options.duration_s = s.duration_s;
   r.options.output_interval_s = s.output.interval_s;
   r.options.initial.x_m = s.initial.x_m;

@@ -137,6 +137,10 @@ class CletracDrive final : public DriveModel {
  private:
   std::string_view do_name() const override { return "cletrac"; }
   std::size_t do_state_size() const override { return 2; }
+  VariableList do_state_variables() const override {
+    return {{"carrier_speed_radps", "rad/s", "planetary carrier angular speed"},
+            {"drum_speed_radps", "rad/s", "steering-brake drum angular speed"}};
+  }
   std::size_t do_event_count() const override;
   std::optional<double> do_drive_wheel_radius() const override { return r_; }
   DriveState do_initial_state(double v0_mps) const override;

@@ -26,6 +26,8 @@
 #include <string_view>
 #include <vector>
 
+#include "trackdyn/core/variables.hpp"
+
 namespace trackdyn::driveline {
 
 // A left/right pair (m/s, N, N m, rad/s depending on use).
@@ -42,11 +44,19 @@ struct DriveState {
 };
 
 // A read-only view of a state, so that an integrator can pass a slice of its own state vector.
+// `inputs` (size input_variables().size(), or empty) are values set from outside between steps; NaN
+// or an empty span means "use the drive's own schedule".
 struct StateRef {
   std::span<const double> x;
   int mode = 0;
-  StateRef(std::span<const double> states, int discrete_mode) : x(states), mode(discrete_mode) {}
+  std::span<const double> inputs = {};
+  StateRef(std::span<const double> states, int discrete_mode, std::span<const double> u = {})
+      : x(states), mode(discrete_mode), inputs(u) {}
   StateRef(const DriveState& s) : x(s.x), mode(s.mode) {}  // implicit on purpose
+  // Input k if it is set, else `scheduled`.
+  double input_or(std::size_t k, double scheduled) const {
+    return k < inputs.size() && inputs[k] == inputs[k] ? inputs[k] : scheduled;
+  }
 };
 
 // What handle_event() / resolve_mode() did. `what` is static text ("brake locked", ...).
@@ -86,6 +96,10 @@ class DriveModel {
   std::string_view name() const { return do_name(); }
   // Number of continuous states.
   std::size_t state_size() const { return do_state_size(); }
+  // Names and units of the continuous states (size state_size()).
+  VariableList state_variables() const { return do_state_variables(); }
+  // Inputs that may be set from outside between steps (they override the schedules while set).
+  VariableList input_variables() const { return do_input_variables(); }
   // Number of event functions (constant for a model).
   std::size_t event_count() const { return do_event_count(); }
   // Drive-wheel radius r (m) used for torques, when the drive has one.
@@ -128,6 +142,8 @@ class DriveModel {
   virtual std::string_view do_name() const = 0;
   virtual std::size_t do_state_size() const = 0;
   virtual std::size_t do_event_count() const { return 0; }
+  virtual VariableList do_state_variables() const;
+  virtual VariableList do_input_variables() const { return {}; }
   virtual std::optional<double> do_drive_wheel_radius() const = 0;
   virtual DriveState do_initial_state(double v0_mps) const = 0;
   virtual SidePair do_belt_speeds(double t, StateRef s) const = 0;

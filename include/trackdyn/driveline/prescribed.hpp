@@ -39,6 +39,7 @@ class PrescribedSpeedsDrive final : public DriveModel {
   std::optional<double> do_drive_wheel_radius() const override { return r_; }
   DriveState do_initial_state(double v0_mps) const override;
   SidePair do_belt_speeds(double t, StateRef s) const override;
+  VariableList do_input_variables() const override;
   void do_derivatives(double, StateRef, SidePair, std::span<double>) const override {}
   DriveOutputs do_outputs(double t, StateRef s, SidePair track_force_N) const override;
   std::vector<double> do_breakpoints() const override;
@@ -82,6 +83,8 @@ class PrescribedTorquesDrive final : public DriveModel {
   DriveState do_initial_state(double v0_mps) const override;
   SidePair do_belt_speeds(double t, StateRef s) const override;
   void do_derivatives(double t, StateRef s, SidePair track_force_N, std::span<double> dxdt) const override;
+  VariableList do_state_variables() const override;
+  VariableList do_input_variables() const override;
   DriveOutputs do_outputs(double t, StateRef s, SidePair track_force_N) const override;
   std::vector<double> do_breakpoints() const override;
 

@@ -7,8 +7,13 @@
 // origin at the CoG. Track modules use body axes (the tracks are parallel to the hull).
 #include <array>
 #include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
 #include <vector>
 
+#include "trackdyn/contact/contact_model.hpp"
 #include "trackdyn/contact/track_module.hpp"
 #include "trackdyn/core/schema.hpp"
 #include "trackdyn/core/terrain.hpp"
@@ -45,15 +50,21 @@ struct PlanarVehicle {
   double slope_rad = 0, ascent_direction_rad = 0;
   double rolling_resistance = 0;  // SRR, opposing each track's longitudinal motion
   LoadTransfer load_transfer = LoadTransfer::QuasiStatic;
-  contact::TrackModuleParams track;  // both tracks alike
+  contact::TrackModuleParams track;  // geometry and friction, both tracks alike (= contact->geometry())
+  std::shared_ptr<const contact::ContactModel> contact;  // the contact model of both tracks
   // LoadTransfer::Suspension only (per track; inertias of the hull)
   double heave_k = 0, heave_c = 0, pitch_k = 0, pitch_c = 0, roll_inertia_kgm2 = 0, pitch_inertia_kgm2 = 0;
 };
 
+// Builds a contact model for one track from the shared geometry (road wheels, mu, drive-wheel radius).
+using ContactFactory = std::function<std::shared_ptr<const contact::ContactModel>(const contact::TrackModuleParams&)>;
+
 // Builds and validates the model (ConfigError naming vehicle./terrain. fields). The vehicle must give
-// yaw_radius_of_gyration_m > 0.
+// yaw_radius_of_gyration_m > 0. `drive_wheel_radius_m` (the drive's, when it has one) replaces the
+// vehicle's sprocket radius; `contact` builds the contact model (default: the seed-000 track module).
 PlanarVehicle make_planar_vehicle(const Vehicle& vehicle, const Terrain& terrain, const Slope& slope,
-                                  LoadTransfer load_transfer, contact::FrictionLaw law, double regularisation_speed_mps);
+                                  LoadTransfer load_transfer, contact::FrictionLaw law, double regularisation_speed_mps,
+                                  std::optional<double> drive_wheel_radius_m = {}, const ContactFactory& contact = {});
 
 // Hull state: CoG position and heading in ground axes, velocities in body axes; with the suspension
 // option also heave (up), roll (about +x) and pitch (about +y, nose down) of the hull relative to the
@@ -80,8 +91,19 @@ struct HullEvaluation {
   bool track_unloaded = false;               // one track's load reached zero (tip-over onset)
 };
 
+// The contact models' own states of both tracks (slices of the caller's state vector) and where their
+// derivatives go; empty for stateless contact models.
+struct ContactStates {
+  std::span<const double> left, right;
+  std::span<double> dleft, dright;
+};
+
 // Hull equations for belt speeds (left, right). `wheels_left/right` (size n, optional) get per-wheel
 // forces.
+HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveline::SidePair belt_speeds_mps,
+                             const ContactStates& contact_states, contact::WheelForce* wheels_left = nullptr,
+                             contact::WheelForce* wheels_right = nullptr);
+// The same for a stateless contact model.
 HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveline::SidePair belt_speeds_mps,
                              contact::WheelForce* wheels_left = nullptr, contact::WheelForce* wheels_right = nullptr);
 

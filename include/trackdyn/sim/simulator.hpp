@@ -70,8 +70,14 @@ struct Stats {
   long steps = 0, rejected_steps = 0, rhs_evaluations = 0;
 };
 
-// Called at every output instant with the declared outputs (model.output_variables() order).
-using SampleObserver = std::function<void(double t, int mode, std::span<const double> outputs)>;
+// One output instant: time, mode, state and the declared outputs (model.output_variables() order).
+struct Sample {
+  double t = 0;
+  int mode = 0;
+  std::span<const double> x;
+  std::span<const double> y;
+};
+using SampleObserver = std::function<void(const Sample&)>;
 using ProgressObserver = std::function<void(double fraction)>;
 
 class Simulator {

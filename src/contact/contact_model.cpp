@@ -1,0 +1,21 @@
+#include "trackdyn/contact/contact_model.hpp"
+
+#include <algorithm>
+
+namespace trackdyn::contact {
+
+const VariableList& ContactModel::state_variables() const {
+  static const VariableList none;
+  return none;
+}
+
+void ContactModel::initial_state(std::span<double> x) const { std::fill(x.begin(), x.end(), 0.0); }
+
+TrackModuleContact::TrackModuleContact(TrackModuleParams p) : p_(std::move(p)) { validate(p_); }
+
+TrackForces TrackModuleContact::evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double>,
+                                         std::span<double>, WheelForce* wheels) const {
+  return contact::evaluate(p_, k, load, wheels);
+}
+
+}  // namespace trackdyn::contact
