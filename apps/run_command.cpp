@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <numbers>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "trackdyn/analysis/registry.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/io/json.hpp"
 
@@ -51,63 +53,114 @@ class CsvStream {
   std::FILE* f_ = nullptr;
 };
 
-std::string header(std::size_t wheels, std::size_t drive_states) {
-  std::string h = "t_s,x_m,y_m,heading_rad,u_mps,v_mps,yaw_rate_radps,side_slip_deg,speed_mps,ax_mps2,ay_mps2";
-  for (const char* side : {"left", "right"}) {
-    for (const char* c : {"belt_speed_mps", "force_long_N", "force_lat_N", "moment_Nm", "drive_torque_Nm",
-                          "spin_pole_x_m", "spin_pole_y_m", "load_N", "regularised_wheels"})
-      h += fmt::format(",{}_{}", side, c);
-    for (std::size_t q = 0; q < wheels; ++q) h += fmt::format(",{}_wheel{}_load_N", side, q + 1);
-  }
-  h += ",load_centre_x_m,load_centre_right_x_m,heave_m,roll_deg,pitch_deg,drive_mode,engine_torque_Nm,brake_torque_Nm,brake_power_W,drive_energy_J,hull_energy_J";
-  for (std::size_t k = 0; k < drive_states; ++k) h += fmt::format(",drive_state{}", k);
+// One CSV cell: 7 significant digits, shortest form; NaN ("not defined here") is an empty cell.
+void put_number(fmt::memory_buffer& b, double v) {
+  if (v != v) return;
+  char tmp[32];
+  const auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::general, 7);
+  b.append(tmp, r.ptr);
+}
+
+// The header and rows come from the model's declared outputs: nothing is written by hand here.
+std::string header(const VariableList& outputs) {
+  std::string h = "t_s";
+  for (const auto& v : outputs) h += "," + v.name;
   return h + "\n";
 }
 
-void row(fmt::memory_buffer& b, const dyn::PlanarVehicle& m, const dyn::Sample& s) {
-  auto it = std::back_inserter(b);
-  const auto& h = s.hull;
-  fmt::format_to(it, "{:.6f},{:.6g},{:.6g},{:.7g},{:.7g},{:.7g},{:.7g},{:.6g},{:.7g},{:.6g},{:.6g}", s.t, h.x_m, h.y_m,
-                 h.heading_rad, h.u_mps, h.v_mps, h.yaw_rate_radps, s.side_slip_rad * 180.0 / std::numbers::pi,
-                 std::hypot(h.u_mps, h.v_mps), s.eval.ax_mps2, s.eval.ay_mps2);
-  const double belts[2] = {s.drive.belt_speed_mps.left, s.drive.belt_speed_mps.right};
-  const contact::TrackForces* f[2] = {&s.eval.left, &s.eval.right};
-  const double loads[2] = {s.eval.load_left_N, s.eval.load_right_N};
-  const std::vector<contact::WheelForce>* w[2] = {s.wheels_left, s.wheels_right};
-  for (int k = 0; k < 2; ++k) {
-    fmt::format_to(it, ",{:.7g},{:.7g},{:.7g},{:.7g},{:.7g}", belts[k], f[k]->longitudinal_N, f[k]->lateral_N,
-                   f[k]->moment_Nm, f[k]->drive_torque_Nm);
-    if (f[k]->spin_pole_at_infinity) fmt::format_to(it, ",,");
-    else fmt::format_to(it, ",{:.6g},{:.6g}", f[k]->spin_pole_x_m, f[k]->spin_pole_y_m);
-    fmt::format_to(it, ",{:.7g},{}", loads[k], f[k]->regularised_wheels);
-    for (const auto& wf : *w[k]) fmt::format_to(it, ",{:.6g}", wf.normal_N);
+void row(fmt::memory_buffer& b, const sim::Model& model, const std::vector<bool>& is_mode, const sim::Sample& s) {
+  char tmp[32];
+  const auto r = std::to_chars(tmp, tmp + sizeof tmp, s.t, std::chars_format::fixed, 6);
+  b.append(tmp, r.ptr);
+  for (std::size_t k = 0; k < s.y.size(); ++k) {
+    b.push_back(',');
+    if (is_mode[k]) {
+      const auto name = model.mode_name(static_cast<int>(s.y[k]));
+      b.append(name.data(), name.data() + name.size());
+    } else {
+      put_number(b, s.y[k]);
+    }
   }
-  const auto nan_blank = [](double v) { return std::isfinite(v) ? fmt::format("{:.7g}", v) : std::string(); };
-  fmt::format_to(it, ",{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}", s.eval.load_centre_x_m, s.eval.load_centre_right_x_m, h.heave_m,
-                 h.roll_rad * 180.0 / std::numbers::pi, h.pitch_rad * 180.0 / std::numbers::pi);
-  fmt::format_to(it, ",{},{},{:.7g},{:.7g},{:.7g},{:.7g}", s.mode,
-                 nan_blank(s.drive.engine_torque_Nm), s.drive.brake_torque_Nm, s.drive.dissipated_power_W,
-                 s.drive.kinetic_energy_J, dyn::hull_kinetic_energy(m, s.hull));
-  for (double x : s.drive_state) fmt::format_to(it, ",{:.9g}", x);
   b.push_back('\n');
 }
 
-nlohmann::json hull_json(const dyn::HullState& h) {
-  return {{"x_m", h.x_m}, {"y_m", h.y_m}, {"heading_rad", h.heading_rad}, {"u_mps", h.u_mps},
-          {"v_mps", h.v_mps}, {"yaw_rate_radps", h.yaw_rate_radps}};
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json named_state(const sim::Model& m, const std::vector<double>& x) {
+  nlohmann::json j = nlohmann::json::object();
+  const auto& vars = m.state_variables();
+  for (std::size_t k = 0; k < x.size() && k < vars.size(); ++k) j[vars[k].name] = number_or_null(x[k]);
+  return j;
 }
 
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
+// Running statistics of the declared outputs named in the model's summary list.
+struct SummaryAccumulator {
+  struct Acc {
+    analysis::SummaryStat stat;
+    std::size_t column = 0;
+    bool found = false;
+    double value = 0.0, sum = 0.0, sum2 = 0.0;
+    long n = 0;
+  };
+  std::vector<Acc> accs;
+  SummaryAccumulator(const std::vector<analysis::SummaryStat>& stats, const VariableList& outputs) {
+    for (const auto& st : stats) {
+      Acc a;
+      a.stat = st;
+      if (const auto k = find_variable(outputs, st.output)) {
+        a.column = *k;
+        a.found = true;
+      }
+      accs.push_back(a);
+    }
+  }
+  void add(double t, std::span<const double> y) {
+    using K = analysis::SummaryStat::Kind;
+    for (auto& a : accs) {
+      if (!a.found || t < a.stat.from_s) continue;
+      const double v = y[a.column];
+      if (!std::isfinite(v)) continue;
+      switch (a.stat.kind) {
+        case K::MaxAbs: a.value = a.n ? std::max(a.value, std::abs(v)) : std::abs(v); break;
+        case K::Max: a.value = a.n ? std::max(a.value, v) : v; break;
+        case K::Final: a.value = v; break;
+        case K::Rms:
+        case K::Mean: break;
+      }
+      a.sum += v;
+      a.sum2 += v * v;
+      ++a.n;
+    }
+  }
+  nlohmann::json json() const {
+    using K = analysis::SummaryStat::Kind;
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& a : accs) {
+      double v = a.value;
+      if (a.stat.kind == K::Rms) v = a.n ? std::sqrt(a.sum2 / static_cast<double>(a.n)) : 0.0;
+      if (a.stat.kind == K::Mean) v = a.n ? a.sum / static_cast<double>(a.n) : 0.0;
+      j[a.stat.name()] = a.n ? number_or_null(v) : nlohmann::json(nullptr);
+    }
+    return j;
+  }
+};
+
 int run_scenario(const RunOptions& o) {
-  auto prep = dyn::prepare_run(o.scenario, o.sets);  // all validation before any output
+  const auto prep = analysis::prepare_scenario(o.scenario, o.sets);  // all validation before any output
+  const sim::Model& model = *prep.model;
+  const auto& outputs = model.output_variables();
+  std::vector<bool> is_mode;
+  for (const auto& v : outputs) is_mode.push_back(v.unit == "mode");
   std::unique_ptr<OutputDir> out;
   std::unique_ptr<CsvStream> csv;
   if (!o.out_dir.empty()) {
     out = std::make_unique<OutputDir>(o.out_dir);
     csv = std::make_unique<CsvStream>(o.out_dir, "timeseries.csv");
     fmt::memory_buffer b;
-    fmt::format_to(std::back_inserter(b), "{}", header(prep.model.track.wheel_x_m.size(), prep.drive->state_size()));
+    const auto h = header(outputs);
+    b.append(h.data(), h.data() + h.size());
     csv->write(b);
   } else if (o.plot) {
     throw UsageError("--plot needs --out DIR");
@@ -115,8 +168,11 @@ int run_scenario(const RunOptions& o) {
   const bool tty = !o.quiet && isatty(STDERR_FILENO);
   fmt::memory_buffer buf;
   long rows = 0;
-  auto on_sample = [&](const dyn::Sample& s) {
-    row(buf, prep.model, s);
+  SummaryAccumulator stats(prep.summary, outputs);
+  auto on_sample = [&](const sim::Sample& s) {
+    stats.add(s.t, s.y);
+    if (!csv) return;
+    row(buf, model, is_mode, s);
     ++rows;
     if (buf.size() > (1 << 16)) {
       csv->write(buf);
@@ -125,8 +181,8 @@ int run_scenario(const RunOptions& o) {
   };
   auto on_progress = [&](double f) { fmt::print(stderr, "\r  simulating {:5.1f} %", 100.0 * f); };
   const double c0 = cpu_seconds();
-  const auto res = dyn::simulate(prep.model, *prep.drive, prep.options, csv ? dyn::SampleObserver(on_sample) : dyn::SampleObserver(),
-                                 tty ? dyn::ProgressObserver(on_progress) : dyn::ProgressObserver());
+  const auto res = sim::simulate(model, prep.options(), (csv || !prep.summary.empty()) ? sim::SampleObserver(on_sample) : sim::SampleObserver(),
+                                 tty ? sim::ProgressObserver(on_progress) : sim::ProgressObserver());
   const double cpu = cpu_seconds() - c0;
   if (tty) fmt::print(stderr, "\r                          \r");
   if (csv) {
@@ -134,59 +190,60 @@ int run_scenario(const RunOptions& o) {
     csv->close();
   }
 
-  nlohmann::json j;
+  nlohmann::json j = nlohmann::json::parse(prep.inputs_json);
   j["command"] = "trackdyn run";
   j["scenario_file"] = o.scenario;
-  j["scenario"] = io::to_json(prep.scenario);
-  j["vehicle"] = io::to_json(prep.vehicle);
-  j["terrain"] = io::to_json(prep.terrain);
-  if (!prep.calibration.is_null()) j["stationary_calibration"] = prep.calibration;
-  j["status"] = dyn::to_string(res.status);
+  j["model"] = std::string(model.name());
+  j["status"] = sim::to_string(res.status);
   j["message"] = res.message;
-  j["stable"] = res.status == dyn::SimStatus::Completed;
+  j["stable"] = res.status == sim::Status::Completed;
   j["t_end_s"] = res.t_end;
   auto events = nlohmann::json::array();
   for (const auto& e : res.events)
-    events.push_back({{"t_s", e.t}, {"what", e.what}, {"hull", hull_json(e.hull)}, {"drive_state", e.drive_state}});
+    events.push_back({{"t_s", e.t}, {"what", e.what}, {"mode", std::string(model.mode_name(e.mode))}, {"state", named_state(model, e.x)}});
   j["events"] = events;
-  const auto& h = res.final_hull;
-  const double speed = std::hypot(h.u_mps, h.v_mps);
-  j["final"] = {{"hull", hull_json(h)},
-                {"speed_mps", speed},
-                {"radius_m", std::abs(h.yaw_rate_radps) > 1e-9 ? nlohmann::json(speed / std::abs(h.yaw_rate_radps))
-                                                               : nlohmann::json(nullptr)},
-                {"drive_state", res.final_drive_state},
-                {"drive_mode", prep.drive->mode_name(res.final_mode)}};
-  j["max_side_slip_deg"] = res.max_side_slip_rad * 180.0 / std::numbers::pi;
-  j["regularisation_engaged"] = res.regularisation_engaged;
-  j["solver"] = {{"steps", res.steps}, {"rhs_evaluations", res.rhs_evaluations}, {"cpu_s", cpu}, {"rows", rows}};
+  j["final"] = {{"state", named_state(model, res.final_state)}, {"mode", std::string(model.mode_name(res.final_mode))}};
+  j["verdict"] = {{"unstable", res.verdict.unstable},
+                  {"since_s", res.verdict.since_s >= 0 ? nlohmann::json(res.verdict.since_s) : nlohmann::json(nullptr)},
+                  {"reason", res.verdict.reason}};
+  if (!res.verdict.indicator.empty()) j[res.verdict.indicator] = res.verdict.indicator_max;
+  j["summary"] = stats.json();
+  j["solver"] = {{"steps", res.stats.steps}, {"rejected_steps", res.stats.rejected_steps},
+                 {"rhs_evaluations", res.stats.rhs_evaluations}, {"cpu_s", cpu}, {"rows", rows}};
+  auto columns = nlohmann::json::array();
+  columns.push_back({{"name", "t_s"}, {"unit", "s"}, {"doc", "time"}});
+  for (const auto& v : outputs) columns.push_back({{"name", v.name}, {"unit", v.unit}, {"doc", v.doc}});
+  j["columns"] = columns;
   if (out) out->write("summary.json", j.dump(2) + "\n");
 
   if (!o.quiet) {
-    fmt::print("trackdyn run: {}\n", prep.scenario.name.empty() ? o.scenario : prep.scenario.name);
-    if (!prep.calibration.is_null())
-      fmt::print("  stationary circle at {:.3f} m/s: yaw rate {:.4f} rad/s, radius {:.3f} m, Mbs = {:.2f} N m, Mm = {:.2f} N m\n",
-                 prep.calibration["speed_mps"].get<double>(), prep.calibration["yaw_rate_radps"].get<double>(),
-                 prep.calibration["radius_m"].get<double>(), prep.calibration["stationary_brake_torque_Nm"].get<double>(),
-                 prep.calibration["engine_torque_Nm"].get<double>());
-    for (const auto& e : res.events)
-      fmt::print("  t = {:8.4f} s  {:<16} yaw rate {:.4f} rad/s, speed {:.3f} m/s\n", e.t, e.what, e.hull.yaw_rate_radps,
-                 std::hypot(e.hull.u_mps, e.hull.v_mps));
-    fmt::print("  end t = {:.3f} s: yaw rate {:.4f} rad/s, speed {:.3f} m/s, max side-slip {:.2f} deg\n", res.t_end,
-               h.yaw_rate_radps, speed, res.max_side_slip_rad * 180.0 / std::numbers::pi);
-    fmt::print("  status: {}{}{}\n", dyn::to_string(res.status), res.message.empty() ? "" : ": ", res.message);
-    fmt::print("  {} steps, {} RHS evaluations, {:.2f} ms CPU\n", res.steps, res.rhs_evaluations, 1e3 * cpu);
+    fmt::print("trackdyn run: {}\n", prep.setup.name.empty() ? o.scenario : prep.setup.name);
+    for (const auto& line : prep.report) fmt::print("  {}\n", line);
+    const auto yaw = find_variable(model.state_variables(), "yaw_rate_radps");
+    for (const auto& e : res.events) {
+      if (yaw) fmt::print("  t = {:8.4f} s  {:<16} yaw rate {:.4f} rad/s\n", e.t, e.what, e.x[*yaw]);
+      else fmt::print("  t = {:8.4f} s  {}\n", e.t, e.what);
+    }
+    fmt::print("  end t = {:.3f} s", res.t_end);
+    const nlohmann::json summary = stats.json();
+    for (const auto& [k, v] : summary.items())
+      if (v.is_number()) fmt::print(", {} {:.4g}", k, v.get<double>());
+    fmt::print("\n  status: {}{}{}\n", sim::to_string(res.status), res.message.empty() ? "" : ": ", res.message);
+    fmt::print("  {} steps, {} RHS evaluations, {:.2f} ms CPU\n", res.stats.steps, res.stats.rhs_evaluations, 1e3 * cpu);
   }
   if (out && o.plot) {
-    const int rc = run_python_script("plot_run.py", {o.out_dir});
+    const int rc = run_python_script(model.name() == "planar" ? "plot_run.py" : "plot_generic.py", {o.out_dir});
     if (rc != 0) {
       fmt::print(stderr, "trackdyn: plotting failed (exit {}); CSV and JSON are complete in {}\n", rc, o.out_dir);
       return kPlotFailed;
     }
   }
   if (!o.quiet && out) fmt::print("  wrote {}/timeseries.csv, summary.json{}\n", o.out_dir, o.plot ? " and PNG plots" : "");
-  if (res.status == dyn::SimStatus::IntegratorFailed) return kInternal;
-  return res.status == dyn::SimStatus::Completed ? kOk : kImpossible;
+  if (res.status == sim::Status::IntegratorFailed) {
+    fmt::print(stderr, "trackdyn: integrator failed: {}\n", res.message);
+    return kInternal;
+  }
+  return res.status == sim::Status::Completed ? kOk : kImpossible;
 }
 }  // namespace
 
@@ -198,7 +255,7 @@ int run_scenarios(const RunOptions& o) {
     one.scenario = o.scenarios.front();
     return run_scenario(one);
   }
-  for (const auto& f : o.scenarios) dyn::prepare_run(f, o.sets);
+  for (const auto& f : o.scenarios) analysis::prepare_scenario(f, o.sets);
   int worst = kOk;
   std::vector<std::string> dirs;
   for (const auto& f : o.scenarios) {
@@ -285,12 +342,14 @@ int run_timestep_study(const StudyOptions& o) {
 // stationary brake torque Mbs and engine torque Mm, the inputs of the brake-turn runs.
 int run_stationary(const std::string& scenario, const std::vector<std::string>& sets, const std::string& out_dir) {
   const auto prep = dynamics::prepare_run(scenario, sets);
-  if (prep.calibration.is_null())
+  if (prep.calibration.empty())
     throw ConfigError(scenario, "stationary_calibration", "the scenario has no stationary_calibration group");
-  const auto& c = prep.calibration;
-  fmt::print("stationary circle, brake locked (U = {:.4f}): {}\n", c["speed_ratio"].get<double>(), prep.scenario.name);
-  for (const auto& [k, v] : c.items())
-    if (v.is_number()) fmt::print("  {:<28} {:>14.6g}\n", k, v.get<double>());
+  fmt::print("stationary circle, brake locked (U = {:.4f}): {}\n", prep.calibration_value("speed_ratio"), prep.scenario.name);
+  nlohmann::json c = nlohmann::json::object();
+  for (const auto& [k, v] : prep.calibration) {
+    fmt::print("  {:<28} {:>14.6g}\n", k, v);
+    c[k] = v;
+  }
   if (!out_dir.empty()) OutputDir(out_dir).write("stationary.json", nlohmann::json{{"scenario_file", scenario}, {"stationary", c}}.dump(2) + "\n");
   return kOk;
 }

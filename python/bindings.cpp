@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "trackdyn/analysis/registry.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/steady/skid_steer.hpp"
@@ -70,43 +71,56 @@ py::dict steady_sweep(const std::string& vehicle_file, std::vector<double> steer
   return out;
 }
 
-// One transient scenario; time series as NumPy arrays plus a summary dict.
+// One transient scenario (any registered model); every declared output column as a NumPy array
+// (modes as lists of names), units, events and status. The GIL is released while it runs.
 py::dict run_scenario(const std::string& scenario_file, std::vector<std::string> overrides, py::object output_interval_s) {
-  auto prep = dynamics::prepare_run(scenario_file, overrides);
-  if (!output_interval_s.is_none()) prep.options.output_interval_s = output_interval_s.cast<double>();
-  std::map<std::string, std::vector<double>> c;
-  const auto res = dynamics::simulate(prep.model, *prep.drive, prep.options, [&](const dynamics::Sample& s) {
-    c["t_s"].push_back(s.t);
-    c["x_m"].push_back(s.hull.x_m);
-    c["y_m"].push_back(s.hull.y_m);
-    c["heading_rad"].push_back(s.hull.heading_rad);
-    c["u_mps"].push_back(s.hull.u_mps);
-    c["v_mps"].push_back(s.hull.v_mps);
-    c["yaw_rate_radps"].push_back(s.hull.yaw_rate_radps);
-    c["side_slip_rad"].push_back(s.side_slip_rad);
-    c["left_force_long_N"].push_back(s.eval.left.longitudinal_N);
-    c["right_force_long_N"].push_back(s.eval.right.longitudinal_N);
-    c["left_force_lat_N"].push_back(s.eval.left.lateral_N);
-    c["right_force_lat_N"].push_back(s.eval.right.lateral_N);
-    c["left_moment_Nm"].push_back(s.eval.left.moment_Nm);
-    c["right_moment_Nm"].push_back(s.eval.right.moment_Nm);
-    c["left_load_N"].push_back(s.eval.load_left_N);
-    c["right_load_N"].push_back(s.eval.load_right_N);
-    c["left_belt_speed_mps"].push_back(s.drive.belt_speed_mps.left);
-    c["right_belt_speed_mps"].push_back(s.drive.belt_speed_mps.right);
-  });
-  py::dict series;
-  for (auto& [k, vec] : c) series[py::str(k)] = py::array_t<double>(static_cast<py::ssize_t>(vec.size()), vec.data());
+  auto prep = analysis::prepare_scenario(scenario_file, overrides);
+  if (!output_interval_s.is_none()) prep.setup.output_interval_s = output_interval_s.cast<double>();
+  const sim::Model& model = *prep.model;
+  const auto& outs = model.output_variables();
+  std::vector<std::vector<double>> cols(outs.size());
+  std::vector<double> t;
+  sim::SimulationResult res;
+  {
+    py::gil_scoped_release release;
+    res = sim::simulate(model, prep.options(), [&](const sim::Sample& smp) {
+      t.push_back(smp.t);
+      for (std::size_t k = 0; k < smp.y.size(); ++k) cols[k].push_back(smp.y[k]);
+    });
+  }
+  py::dict series, units;
+  series["t_s"] = py::array_t<double>(static_cast<py::ssize_t>(t.size()), t.data());
+  units["t_s"] = "s";
+  for (std::size_t k = 0; k < outs.size(); ++k) {
+    units[py::str(outs[k].name)] = outs[k].unit;
+    if (outs[k].unit == "mode") {
+      py::list names;
+      for (double v : cols[k]) names.append(std::string(model.mode_name(static_cast<int>(v))));
+      series[py::str(outs[k].name)] = names;
+    } else {
+      series[py::str(outs[k].name)] = py::array_t<double>(static_cast<py::ssize_t>(cols[k].size()), cols[k].data());
+    }
+  }
+  const auto& sv = model.state_variables();
+  auto named = [&](const std::vector<double>& x) {
+    py::dict d;
+    for (std::size_t k = 0; k < x.size() && k < sv.size(); ++k) d[py::str(sv[k].name)] = x[k];
+    return d;
+  };
   py::list events;
   for (const auto& e : res.events)
-    events.append(py::dict(py::arg("t_s") = e.t, py::arg("what") = e.what, py::arg("yaw_rate_radps") = e.hull.yaw_rate_radps));
+    events.append(py::dict(py::arg("t_s") = e.t, py::arg("what") = e.what, py::arg("state") = named(e.x)));
   py::dict out;
+  out["model"] = std::string(model.name());
   out["series"] = series;
+  out["units"] = units;
   out["events"] = events;
-  out["status"] = dynamics::to_string(res.status);
+  out["status"] = sim::to_string(res.status);
   out["message"] = res.message;
-  out["max_side_slip_rad"] = res.max_side_slip_rad;
-  out["stationary_calibration"] = prep.calibration.is_null() ? py::none() : json_to_py(prep.calibration);
+  out["final_state"] = named(res.final_state);
+  out["verdict"] = py::dict(py::arg("unstable") = res.verdict.unstable, py::arg("since_s") = res.verdict.since_s,
+                            py::arg("reason") = res.verdict.reason, py::arg(res.verdict.indicator.empty() ? "indicator_max" : res.verdict.indicator.c_str()) = res.verdict.indicator_max);
+  out["inputs"] = json_to_py(nlohmann::json::parse(prep.inputs_json));
   return out;
 }
 }  // namespace

@@ -363,7 +363,7 @@ TEST(Transient, BrakeFactorOneNeverLocksTheDrum) {
   const auto r = simulate(run.model, *run.drive, run.options);
   EXPECT_TRUE(r.events.empty());
   EXPECT_LT(std::abs(r.final_hull.yaw_rate_radps), 0.1);
-  EXPECT_GT(run.calibration["stationary_brake_torque_Nm"].get<double>(), 0.0);
+  EXPECT_GT(run.calibration_value("stationary_brake_torque_Nm"), 0.0);
 }
 
 TEST(Transient, VerySlowSteadyTurnClosesItsCircleWithoutCreep) {

@@ -214,7 +214,7 @@ std::string_view CletracDrive::do_mode_name(int mode) const {
   switch (mode) {
     case kFwd: return "slip_forward";
     case kBwd: return "slip_backward";
-    case kLocked: return "locked";
+    case kLocked: return "brake_locked";
     case kReg: return "regularised";
     default: return "invalid";
   }

@@ -8,7 +8,11 @@
 
 #include "trackdyn/driveline/cletrac.hpp"
 #include "trackdyn/driveline/prescribed.hpp"
+#include "trackdyn/io/json.hpp"
 #include "trackdyn/io/yaml.hpp"
+#include "trackdyn/dynamics/planar_model.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace trackdyn::dynamics {
 
@@ -80,6 +84,8 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
   }
   r.scenario = io::load_yaml_file<Scenario>(scenario_file, own);
   const Scenario& s = r.scenario;
+  if (s.model != "planar")
+    throw ConfigError(scenario_file, "model", fmt::format("this is the planar model's loader, the file names model '{}'", s.model));
   const std::string vehicle_file = resolve(scenario_file, s.vehicle_file);
   const std::string terrain_file = resolve(scenario_file, s.terrain_file);
   r.vehicle = load_vehicle(vehicle_file, veh);
@@ -93,8 +99,12 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
     throw ConfigError(scenario_file, "drive." + e.field(), e.problem());
   }
   try {
+    const auto& entry = analysis::contact_model(s.contact.model.token);
+    const Vehicle& vehicle = r.vehicle;
+    const schema::ParamBlock& params = *s.contact.model.params;
     r.model = make_planar_vehicle(r.vehicle, r.terrain, s.slope, s.load_transfer, s.contact.law,
-                                  s.contact.regularisation_speed_mps, drive_radius);
+                                  s.contact.regularisation_speed_mps, drive_radius,
+                                  [&](const contact::TrackModuleParams& g) { return entry.build(g, vehicle, params); });
   } catch (const ConfigError& e) {
     const bool in_vehicle = e.field().rfind("vehicle.", 0) == 0, in_terrain = e.field().rfind("terrain.", 0) == 0;
     throw e.with_file(in_vehicle ? vehicle_file : in_terrain ? terrain_file : scenario_file);
@@ -131,7 +141,7 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
                      {"stationary_brake_torque_Nm", st.brake_torque_Nm},
                      {"engine_torque_Nm", st.engine_torque_Nm},
                      {"brake_torque_applied_Nm", drive.cletrac->brake_factor * st.brake_torque_Nm},
-                     {"iterations", circle.iterations}};
+                     {"iterations", static_cast<double>(circle.iterations)}};
   }
   try {
     r.drive = driveline::make_drive(drive, r.vehicle.track.sprocket_radius_m);
@@ -147,6 +157,45 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
   r.options.integrator = s.integrator;
   r.options.stability = s.stability;
   return r;
+}
+
+double PreparedRun::calibration_value(const std::string& name) const {
+  for (const auto& [k, v] : calibration)
+    if (k == name) return v;
+  throw ConfigError(scenario_file, "stationary_calibration", "no calibration value '" + name + "'");
+}
+
+analysis::PreparedScenario prepare_planar(const std::string& scenario_file, const std::vector<std::string>& overrides) {
+  PreparedRun r = prepare_run(scenario_file, overrides);
+  analysis::PreparedScenario p;
+  p.file = scenario_file;
+  p.setup.name = r.scenario.name;
+  p.setup.description = r.scenario.description;
+  p.setup.model = "planar";
+  p.setup.duration_s = r.options.duration_s;
+  p.setup.integrator = r.options.integrator;
+  p.setup.output_interval_s = r.options.output_interval_s;
+  const std::shared_ptr<const driveline::DriveModel> drive(std::move(r.drive));
+  p.model = std::make_shared<const PlanarModel>(r.model, drive, r.options.initial, r.options.stability);
+  nlohmann::json j;
+  j["scenario"] = io::to_json(r.scenario);
+  j["vehicle"] = io::to_json(r.vehicle);
+  j["terrain"] = io::to_json(r.terrain);
+  if (!r.calibration.empty()) {
+    nlohmann::json c = nlohmann::json::object();
+    for (const auto& [k, v] : r.calibration) c[k] = v;
+    j["stationary_calibration"] = c;
+    p.report.push_back(fmt::format(
+        "stationary circle at {:.3f} m/s: yaw rate {:.4f} rad/s, radius {:.3f} m, Mbs = {:.2f} N m, Mm = {:.2f} N m",
+        r.calibration_value("speed_mps"), r.calibration_value("yaw_rate_radps"), r.calibration_value("radius_m"),
+        r.calibration_value("stationary_brake_torque_Nm"), r.calibration_value("engine_torque_Nm")));
+  }
+  p.inputs_json = j.dump();
+  using K = analysis::SummaryStat::Kind;
+  p.summary = {{"side_slip_deg", K::MaxAbs, 0.0},     {"speed_mps", K::Final, 0.0},
+               {"yaw_rate_radps", K::Final, 0.0},     {"left_regularised_wheels", K::Max, 0.0},
+               {"right_regularised_wheels", K::Max, 0.0}};
+  return p;
 }
 
 }  // namespace trackdyn::dynamics

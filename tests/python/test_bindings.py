@@ -47,10 +47,14 @@ class TransientTest(unittest.TestCase):
         r = trackdyn.run(os.path.join(EXAMPLES, "scenarios/brake_turn_kb1.3.yaml"), output_interval_s=0.1)
         self.assertEqual(r["status"], "completed")
         self.assertEqual(r["events"][0]["what"], "brake locked")
-        self.assertAlmostEqual(r["events"][0]["yaw_rate_radps"] / 0.748, 1.0, delta=0.025)
+        self.assertAlmostEqual(r["events"][0]["state"]["yaw_rate_radps"] / 0.748, 1.0, delta=0.025)
         t = r["series"]["t_s"]
         self.assertAlmostEqual(t[-1], 10.0)
-        self.assertGreater(r["stationary_calibration"]["stationary_brake_torque_Nm"], 0)
+        self.assertGreater(r["inputs"]["stationary_calibration"]["stationary_brake_torque_Nm"], 0)
+        # every declared output column comes back, with its unit; modes as names
+        self.assertEqual(r["units"]["side_slip_deg"], "deg")
+        self.assertEqual(len(r["series"]["left_wheel6_load_N"]), len(t))
+        self.assertIn("brake_locked", r["series"]["drive_mode"])
 
 
 if __name__ == "__main__":

@@ -9,12 +9,66 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include <functional>
+#include <memory>
+
 #include "trackdyn/core/error.hpp"
 
+namespace trackdyn::io {
+class YamlReader;
+class JsonWriter;
+}  // namespace trackdyn::io
+
 namespace trackdyn::schema {
+
+class Validator;
+class Setter;
+class Describer;
+
+// A schema'd struct behind a type-erased handle, for parameter groups chosen at run time from a
+// registry (the contact model's own parameters, ...). Made by io::make_block<T>() (io/param_block.hpp).
+class ParamBlock {
+ public:
+  virtual ~ParamBlock() = default;
+  virtual std::unique_ptr<ParamBlock> clone() const = 0;
+  virtual void accept(Validator& a) = 0;
+  virtual void accept(Setter& a) = 0;
+  virtual void accept(Describer& a) = 0;
+  virtual void accept(io::YamlReader& a) = 0;
+  virtual void accept(io::JsonWriter& a) = 0;
+  virtual void check() const = 0;  // the struct's cross-field check, if it has one
+};
+
+// One registered option: its token, what it is, and how to make its default parameters.
+struct PolyOption {
+  std::string_view name;
+  std::string_view doc;
+  std::function<std::unique_ptr<ParamBlock>()> make_params;
+};
+
+// The chosen option's token and its parameter block (a group of the same name in files).
+struct Poly {
+  std::string token;
+  std::unique_ptr<ParamBlock> params;
+  std::string params_token;  // the option `params` was made for
+  Poly() = default;
+  explicit Poly(std::string t) : token(std::move(t)) {}
+  Poly(const Poly& o) : token(o.token), params(o.params ? o.params->clone() : nullptr), params_token(o.params_token) {}
+  Poly& operator=(const Poly& o) {
+    if (this != &o) {
+      token = o.token;
+      params = o.params ? o.params->clone() : nullptr;
+      params_token = o.params_token;
+    }
+    return *this;
+  }
+  Poly(Poly&&) noexcept = default;
+  Poly& operator=(Poly&&) noexcept = default;
+};
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -106,6 +160,37 @@ class ArchiveBase {
     self().leave();
   }
 
+  // A selector field `selector` (one of the options' tokens) and the group named by the chosen token
+  // holding that option's own parameters (defaults when the group is absent). Describing lists every
+  // option's group.
+  void poly(std::string_view selector, Poly& p, std::span<const PolyOption> options, const Spec& spec) {
+    std::vector<std::string_view> tokens;
+    for (const auto& o : options) tokens.push_back(o.name);
+    self().enum_field(selector, p.token, std::span<const std::string_view>(tokens), spec);
+    if constexpr (std::is_same_v<Derived, Describer>) {
+      for (const auto& o : options) {
+        auto block = o.make_params();
+        self().enter(o.name, o.doc, true);
+        block->accept(self());
+        self().leave();
+      }
+    } else {
+      const PolyOption* chosen = nullptr;
+      for (const auto& o : options)
+        if (o.name == p.token) chosen = &o;
+      if (!chosen) return;  // enum_field has reported the bad token
+      if (!p.params || p.params_token != p.token) {
+        p.params = chosen->make_params();
+        p.params_token = p.token;
+      }
+      self().enter(chosen->name, chosen->doc, true);
+      p.params->accept(self());
+      self().fields_done();
+      self().poly_check(*p.params);
+      self().leave();
+    }
+  }
+
   template <class T>
   void optional_group(std::string_view name, std::optional<T>& sub, std::string_view doc = {}) {
     if (!self().has_group(name, sub.has_value())) return;
@@ -119,6 +204,13 @@ class ArchiveBase {
     sub.check(Context(self().path().current()));
   }
   void fields_done() {}
+  void poly_check(const ParamBlock& b) {
+    try {
+      b.check();
+    } catch (const ConfigError& e) {
+      throw ConfigError(e.file(), self().path().at(e.field()), e.problem());
+    }
+  }
 
  private:
   Derived& self() { return static_cast<Derived&>(*this); }
@@ -197,6 +289,7 @@ class Describer : public ArchiveBase<Describer> {
   const PathStack& path() const { return path_; }
   template <class T>
   void check_group(const T&) {}  // describing never validates
+  void poly_check(const ParamBlock&) {}
   std::vector<DocRow> rows;
 
  private:

@@ -6,8 +6,9 @@
 #include <vector>
 
 #include <memory>
-#include <nlohmann/json.hpp>
+#include <utility>
 
+#include "trackdyn/analysis/registry.hpp"
 #include "trackdyn/driveline/drive.hpp"
 #include "trackdyn/dynamics/planar_vehicle.hpp"
 #include "trackdyn/dynamics/simulation.hpp"
@@ -29,11 +30,14 @@ struct InitialConditions {
 };
 
 struct ContactOptions {
+  schema::Poly model{"track_module"};
   contact::FrictionLaw law = contact::FrictionLaw::LinearSaturated;
   double regularisation_speed_mps = 0.01;
 
   template <class V>
   void visit(V& v) {
+    v.poly("model", model, analysis::contact_options(),
+           {.doc = "contact model of both tracks; its own parameters go in the group of the same name"});
     v.choice("friction_law", law,
              {{"linear_saturated", contact::FrictionLaw::LinearSaturated}, {"smooth", contact::FrictionLaw::Smooth}},
              {.doc = "utilised friction vs sliding speed (seed 000 Fig. 4.1): linear up to the regularisation speed, "
@@ -65,7 +69,7 @@ struct OutputOptions {
 };
 
 struct Scenario {
-  std::string name, description;
+  std::string name, description, model = "planar";
   std::string vehicle_file, terrain_file;  // relative to the scenario file
   double duration_s = 10.0;
   InitialConditions initial;
@@ -82,6 +86,7 @@ struct Scenario {
   void visit(V& v) {
     v.field("name", name, {.doc = "display name"});
     v.field("description", description, {.doc = "what the scenario shows"});
+    v.field("model", model, {.doc = "transient model (planar: this schema; see `trackdyn schema scenario --model NAME`)"});
     v.field("vehicle", vehicle_file, {.doc = "vehicle YAML, relative to this file", .required = true});
     v.field("terrain", terrain_file, {.doc = "terrain YAML, relative to this file", .required = true});
     v.field("duration_s", duration_s, {.unit = "s", .doc = "simulated time", .min = 0.0, .max = 1e6, .min_open = true});
@@ -110,8 +115,13 @@ struct PreparedRun {
   PlanarVehicle model;
   std::unique_ptr<driveline::DriveModel> drive;
   SimulationOptions options;
-  nlohmann::json calibration;  // what stationary_calibration computed (empty otherwise)
+  // What stationary_calibration computed, as named values in SI units (empty otherwise).
+  std::vector<std::pair<std::string, double>> calibration;
+  double calibration_value(const std::string& name) const;  // ConfigError if absent
 };
+
+// The planar model's registry entry: loads the scenario (prepare_run) and builds a PlanarModel.
+analysis::PreparedScenario prepare_planar(const std::string& scenario_file, const std::vector<std::string>& overrides);
 
 // Loads, applies `key=value` overrides (scenario paths, e.g. drive.cletrac.brake_factor=1.4; or
 // vehicle.<path> / terrain.<path> for the referenced files), validates and builds. ConfigError names the

@@ -35,6 +35,7 @@ class JsonWriter : public schema::ArchiveBase<JsonWriter> {
   const schema::PathStack& path() const { return path_; }
   template <class T>
   void check_group(const T&) {}
+  void poly_check(const schema::ParamBlock&) {}
 
  private:
   nlohmann::json& top() { return stack_.empty() ? root : *stack_.back(); }

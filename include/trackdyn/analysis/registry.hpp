@@ -1,0 +1,74 @@
+#pragma once
+// The registries: which transient models, contact models and drives a scenario file can name.
+// Adding one is one file (the model with its schema'd parameter struct) plus one line in
+// src/analysis/registry.cpp; the scenario schema, `trackdyn schema`, the docs and the Python bindings
+// all read these lists. Recipe: docs/architecture.md.
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "trackdyn/contact/contact_model.hpp"
+#include "trackdyn/core/schema.hpp"
+#include "trackdyn/core/vehicle.hpp"
+#include "trackdyn/sim/simulator.hpp"
+
+namespace trackdyn::analysis {
+
+// ---- contact models (of the planar vehicle's tracks) ----
+struct ContactEntry {
+  std::string_view name, doc;
+  std::function<std::unique_ptr<schema::ParamBlock>()> make_params;
+  // Builds one track's contact model from the shared geometry, the vehicle and its own parameters.
+  std::function<std::shared_ptr<const contact::ContactModel>(const contact::TrackModuleParams& geometry,
+                                                             const Vehicle& vehicle, const schema::ParamBlock& params)>
+      build;
+};
+const std::vector<ContactEntry>& contact_models();
+std::span<const schema::PolyOption> contact_options();
+const ContactEntry& contact_model(std::string_view name);  // ConfigError if unknown
+
+// ---- transient models (the scenario's `model:`) ----
+// A summary statistic of one declared output over the run, for the JSON summary.
+struct SummaryStat {
+  enum class Kind { MaxAbs, Max, Rms, Mean, Final };
+  std::string output;
+  Kind kind = Kind::MaxAbs;
+  double from_s = 0.0;  // only samples at t >= from_s
+  std::string name() const;  // "<output>_<kind>"
+};
+
+// Common fields of every scenario file.
+struct RunSetup {
+  std::string name, description, model = "planar";
+  double duration_s = 10.0;
+  sim::IntegratorOptions integrator;
+  double output_interval_s = 0.01;
+};
+
+// A scenario loaded, validated and built, ready to run.
+struct PreparedScenario {
+  std::string file;
+  RunSetup setup;
+  std::shared_ptr<const sim::Model> model;
+  std::string inputs_json;       // the scenario with its vehicle/terrain etc. (JSON text) for the summary
+  std::string calibration_json;  // what a calibration step computed (JSON text), or empty
+  std::vector<std::string> report;  // model-specific lines for the CLI report (calibration, ...)
+  std::vector<SummaryStat> summary;
+  sim::SimulationOptions options() const { return {setup.duration_s, setup.output_interval_s, setup.integrator}; }
+};
+
+struct ModelEntry {
+  std::string_view name, doc;
+  std::function<PreparedScenario(const std::string& file, const std::vector<std::string>& overrides)> prepare;
+  std::function<std::vector<schema::DocRow>()> describe;  // the whole scenario schema of this model
+};
+const std::vector<ModelEntry>& models();
+const ModelEntry& model_entry(std::string_view name);  // ConfigError if unknown
+
+// Reads the file's `model:` (default planar) and prepares it with that model's entry. ConfigError.
+PreparedScenario prepare_scenario(const std::string& file, const std::vector<std::string>& overrides = {});
+
+}  // namespace trackdyn::analysis

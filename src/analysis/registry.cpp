@@ -1,0 +1,111 @@
+// The registries. Adding a contact model, transient model or drive: write its file (the model and a
+// schema'd parameter struct) and add ONE line to the matching list below. Recipe: docs/architecture.md.
+#include "trackdyn/analysis/registry.hpp"
+
+#include <fmt/format.h>
+
+#include "trackdyn/contact/bristle.hpp"
+#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/io/param_block.hpp"
+#include "trackdyn/io/yaml.hpp"
+
+namespace trackdyn::analysis {
+
+namespace {
+// A contact model without parameters of its own.
+struct NoParams {
+  template <class V>
+  void visit(V&) {}
+};
+
+template <class P, class Build>
+ContactEntry contact_entry(std::string_view name, std::string_view doc, Build build) {
+  return {name, doc, [] { return io::make_block<P>(); },
+          [build](const contact::TrackModuleParams& g, const Vehicle& v, const schema::ParamBlock& p) {
+            return std::shared_ptr<const contact::ContactModel>(build(g, v, io::block_value<P>(p)));
+          }};
+}
+
+template <class Scenario>
+std::vector<schema::DocRow> describe_scenario() {
+  return schema::describe<Scenario>();
+}
+}  // namespace
+
+const std::vector<ContactEntry>& contact_models() {
+  static const std::vector<ContactEntry> list = {
+      contact_entry<NoParams>("track_module",
+                              "seed-000 track module: discrete road-wheel loads, anisotropic Coulomb friction "
+                              "regularised below the regularisation speed (stateless)",
+                              [](const contact::TrackModuleParams& g, const Vehicle&, const NoParams&) {
+                                return std::make_shared<contact::TrackModuleContact>(g);
+                              }),
+      contact_entry<contact::BristleParams>(
+          "bristle", "track module with LuGre bristle friction per road wheel: holds a parked vehicle without creep",
+          [](const contact::TrackModuleParams& g, const Vehicle&, const contact::BristleParams& p) {
+            return std::make_shared<contact::BristleContact>(g, p);
+          }),
+  };
+  return list;
+}
+
+std::span<const schema::PolyOption> contact_options() {
+  static const std::vector<schema::PolyOption> options = [] {
+    std::vector<schema::PolyOption> o;
+    for (const auto& e : contact_models()) o.push_back({e.name, e.doc, e.make_params});
+    return o;
+  }();
+  return options;
+}
+
+const ContactEntry& contact_model(std::string_view name) {
+  for (const auto& e : contact_models())
+    if (e.name == name) return e;
+  throw ConfigError({}, "contact.model", fmt::format("unknown contact model '{}'", name));
+}
+
+const std::vector<ModelEntry>& models() {
+  static const std::vector<ModelEntry> list = {
+      {"planar", "rigid hull in the ground plane on two contact models, with a drive (seed 000)",
+       dynamics::prepare_planar, describe_scenario<dynamics::Scenario>},
+  };
+  return list;
+}
+
+const ModelEntry& model_entry(std::string_view name) {
+  std::string known;
+  for (const auto& e : models()) {
+    if (e.name == name) return e;
+    known += (known.empty() ? "" : ", ") + std::string(e.name);
+  }
+  throw ConfigError({}, "model", fmt::format("unknown model '{}' (known: {})", name, known));
+}
+
+std::string SummaryStat::name() const {
+  switch (kind) {
+    case Kind::MaxAbs: return output + "_max_abs";
+    case Kind::Max: return output + "_max";
+    case Kind::Rms: return output + "_rms";
+    case Kind::Mean: return output + "_mean";
+    case Kind::Final: return output + "_final";
+  }
+  return output;
+}
+
+PreparedScenario prepare_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+  std::string model = "planar";
+  for (const auto& kv : overrides)
+    if (kv.rfind("model=", 0) == 0) model = kv.substr(6);
+  if (model == "planar") {
+    const auto reader = io::YamlReader::from_file(file);
+    model = reader.scalar("model", "planar");
+  }
+  try {
+    return model_entry(model).prepare(file, overrides);
+  } catch (const ConfigError& e) {
+    if (e.file().empty()) throw e.with_file(file);
+    throw;
+  }
+}
+
+}  // namespace trackdyn::analysis
