@@ -17,6 +17,7 @@
 #include "cli_common.hpp"
 #include "trackdyn/analysis/registry.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/io/csv_format.hpp"
 #include "trackdyn/io/json.hpp"
 
 namespace trackdyn::cli {
@@ -53,12 +54,9 @@ class CsvStream {
   std::FILE* f_ = nullptr;
 };
 
-// One CSV cell: 7 significant digits, shortest form; NaN ("not defined here") is an empty cell.
 void put_number(fmt::memory_buffer& b, double v) {
-  if (v != v) return;
-  char tmp[32];
-  const auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::general, 7);
-  b.append(tmp, r.ptr);
+  char tmp[40];
+  b.append(tmp, io::format_number7(v, tmp));
 }
 
 // The header and rows come from the model's declared outputs: nothing is written by hand here.
