@@ -101,6 +101,19 @@ double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC
 
 int run_scenario(const RunOptions& o) {
   auto prep = dyn::prepare_run(o.scenario, o.sets);  // all validation before any output
+  if (!prep.calibration_failure.empty()) {
+    // A physical status, not bad input: the summary says why, and nothing is simulated.
+    if (!o.out_dir.empty())
+      OutputDir(o.out_dir).write("summary.json", nlohmann::json{{"command", "trackdyn run"},
+                                                                {"scenario_file", o.scenario},
+                                                                {"stationary_calibration", prep.calibration},
+                                                                {"status", prep.calibration["status"]},
+                                                                {"message", prep.calibration_failure}}
+                                                     .dump(2) + "\n");
+    fmt::print("trackdyn run: {}\n  stationary calibration: {}\n", prep.scenario.name.empty() ? o.scenario : prep.scenario.name,
+               prep.calibration_failure);
+    return kImpossible;
+  }
   std::unique_ptr<OutputDir> out;
   std::unique_ptr<CsvStream> csv;
   if (!o.out_dir.empty()) {
@@ -243,6 +256,10 @@ struct StudyOptions {
 int run_timestep_study(const StudyOptions& o) {
   const auto steps = parse_values(o.steps, "--steps");
   auto prep = dynamics::prepare_run(o.scenario, o.sets);
+  if (!prep.calibration_failure.empty()) {
+    fmt::print("stationary calibration: {}\n", prep.calibration_failure);
+    return kImpossible;
+  }
   std::unique_ptr<OutputDir> out;
   if (!o.out_dir.empty()) out = std::make_unique<OutputDir>(o.out_dir);
   else if (o.plot) throw UsageError("--plot needs --out DIR");
@@ -290,9 +307,12 @@ int run_stationary(const std::string& scenario, const std::vector<std::string>& 
   const auto& c = prep.calibration;
   fmt::print("stationary circle, brake locked (U = {:.4f}): {}\n", c["speed_ratio"].get<double>(), prep.scenario.name);
   for (const auto& [k, v] : c.items())
-    if (v.is_number()) fmt::print("  {:<28} {:>14.6g}\n", k, v.get<double>());
+    if (v.is_number()) fmt::print("  {:<30} {:>14.6g}\n", k, v.get<double>());
+  fmt::print("  {:<30} {:>14}\n", "status", c["status"].get<std::string>());
+  if (c.contains("reason")) fmt::print("  {}\n", c["reason"].get<std::string>());
   if (!out_dir.empty()) OutputDir(out_dir).write("stationary.json", nlohmann::json{{"scenario_file", scenario}, {"stationary", c}}.dump(2) + "\n");
-  return kOk;
+  // No circle (beyond the friction limit, ...) or an unstable one: computed and reported, exit 3.
+  return c["status"] == "stable" ? kOk : kImpossible;
 }
 
 void add_study_commands(CLI::App& app, int& exit_code) {

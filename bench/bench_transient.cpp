@@ -53,3 +53,19 @@ static void BM_HullEvaluation(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(dynamics::evaluate_hull(run.model, h, {2.9, 4.6}));
 }
 BENCHMARK(BM_HullEvaluation);
+
+// The stationary circle (4 m/s, U = 1.5, Gerbert & Olsson vehicle, no load transfer) solved directly:
+// continuation from 0.5 m/s plus Newton (issue 6 item 7; the settle-and-adjust simulations it
+// replaced took 2.5 ms on the same machine).
+static void BM_StationaryCircle(benchmark::State& state) {
+  const auto v = load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml");
+  const auto t = load_terrain(TRACKDYN_EXAMPLES_DIR "/terrain/gerbert_olsson_1982.yaml");
+  const auto lt = state.range(0) ? dynamics::LoadTransfer::QuasiStatic : dynamics::LoadTransfer::None;
+  const auto m = dynamics::make_planar_vehicle(v, t, {}, lt, contact::FrictionLaw::LinearSaturated, 0.01);
+  for (auto _ : state) {
+    auto c = dynamics::solve_stationary_circle(m, 4.0, 1.5, true);
+    benchmark::DoNotOptimize(c);
+    state.counters["evaluations"] = static_cast<double>(c.evaluations);
+  }
+}
+BENCHMARK(BM_StationaryCircle)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -73,6 +73,15 @@ py::dict steady_sweep(const std::string& vehicle_file, std::vector<double> steer
 // One transient scenario; time series as NumPy arrays plus a summary dict.
 py::dict run_scenario(const std::string& scenario_file, std::vector<std::string> overrides, py::object output_interval_s) {
   auto prep = dynamics::prepare_run(scenario_file, overrides);
+  if (!prep.calibration_failure.empty()) {  // no stationary circle: a physical status, nothing simulated
+    py::dict out;
+    out["series"] = py::dict();
+    out["events"] = py::list();
+    out["status"] = prep.calibration["status"].get<std::string>();
+    out["message"] = prep.calibration_failure;
+    out["stationary_calibration"] = json_to_py(prep.calibration);
+    return out;
+  }
   if (!output_interval_s.is_none()) prep.options.output_interval_s = output_interval_s.cast<double>();
   std::map<std::string, std::vector<double>> c;
   const auto res = dynamics::simulate(prep.model, *prep.drive, prep.options, [&](const dynamics::Sample& s) {

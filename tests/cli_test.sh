@@ -104,6 +104,16 @@ check "no yaw inertia" run 2 run "$data/scenario_missing_inertia.yaml"
 check "no yaw inertia named" contains "$err" "yaw_radius_of_gyration_m"
 check "stationary" run 0 stationary "$scen/brake_turn_kb1.3.yaml"
 check "stationary brake torque" contains "$out" "stationary_brake_torque_Nm"
+# No stationary circle is a physical status (exit 3 with the reason), not bad input (exit 2).
+check "stationary 5.54 m/s" run 0 stationary "$scen/stationary_circle_4mps.yaml" --set stationary_calibration.speed_mps=5.54
+check "stationary cog fore, mu 0.6" run 0 stationary "$scen/stationary_circle_4mps.yaml" --set vehicle.cog.x_m=0.2 \
+  --set terrain.friction_coefficient=0.6
+check "stationary beyond the friction limit" run 3 stationary "$scen/stationary_circle_4mps.yaml" \
+  --set stationary_calibration.speed_mps=6 --out "$work/st6"
+check "friction limit reason" contains "$out" "beyond the friction limit"
+check "friction limit json" contains "$(cat "$work/st6/stationary.json")" "beyond_friction_limit"
+check "run beyond the friction limit" run 3 run "$scen/brake_turn_kb1.3.yaml" --set stationary_calibration.speed_mps=6
+check "run says why" contains "$out" "beyond the friction limit"
 check "timestep study" run 0 study timestep "$scen/brake_turn_kb1.3.yaml" --steps 0.01,0.003 --out "$work/ts"
 check "timestep csv" test "$(wc -l <"$work/ts/timestep_study.csv")" -eq 4
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then

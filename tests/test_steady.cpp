@@ -96,8 +96,27 @@ TEST(SteadyTrack, InverseRoundTrips) {
   EXPECT_EQ(slip_radius(0.0), 0.0);
   EXPECT_EQ(slip_radius(1.0), INFINITY);
   EXPECT_EQ(slip_radius(-1.0), -INFINITY);
-  EXPECT_THROW(slip_radius(1.0 + 1e-12), std::domain_error);
-  EXPECT_THROW(slip_radius(std::nan("")), std::domain_error);
+  EXPECT_THROW(slip_radius(1.0 + 1e-12), ConfigError);
+  EXPECT_THROW(slip_radius(std::nan("")), ConfigError);
+}
+
+TEST(SteadyTrack, OutOfRangeArgumentsAreConfigErrorsNamingTheParameter) {
+  // The error policy: bad input is a ConfigError with the field path (not std::domain_error /
+  // std::invalid_argument), so the CLI and the bindings report it as bad input.
+  auto field = [](auto&& call) {
+    try {
+      call();
+    } catch (const ConfigError& e) {
+      return e.field();
+    }
+    return std::string("no ConfigError");
+  };
+  for (double x : {-1.5, 1.0 + 1e-12, std::nan(""), std::numeric_limits<double>::infinity()})
+    EXPECT_EQ(field([&] { slip_radius(x); }), "track_force") << x;
+  for (double c : {0.0, -0.3, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    EXPECT_EQ(field([&] { operating_condition_limit(c); }), "geometric_ratio") << c;
+    EXPECT_EQ(field([&] { solve_track_pair(c, 0.0); }), "geometric_ratio") << c;
+  }
 }
 
 TEST(SteadyPair, CrossCheckNumbersOfTheNote) {

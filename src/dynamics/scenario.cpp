@@ -7,59 +7,11 @@
 #include <numbers>
 
 #include "trackdyn/driveline/cletrac.hpp"
-#include "trackdyn/driveline/prescribed.hpp"
 #include "trackdyn/io/yaml.hpp"
 
 namespace trackdyn::dynamics {
 
 namespace fs = std::filesystem;
-
-StationaryCircle stationary_circle(const PlanarVehicle& model, double speed_mps, double ratio, bool left_inner,
-                                   const IntegratorOptions& integrator, double settle_time_s) {
-  StationaryCircle out;
-  double mean = speed_mps;  // mean belt speed; adjusted until the CoG speed is speed_mps
-  HullState start;
-  start.u_mps = speed_mps;
-  SimulationOptions o;
-  o.duration_s = settle_time_s;
-  o.output_interval_s = 0.0;
-  o.integrator = integrator;
-  o.stability.max_side_slip_deg = 179.0;
-  for (int it = 1; it <= 12; ++it) {
-    out.belt_inner_mps = 2.0 * mean / (1.0 + ratio);
-    out.belt_outer_mps = ratio * out.belt_inner_mps;
-    driveline::PrescribedSpeedsParams p;
-    p.left_belt_speed_mps = driveline::Schedule::constant(left_inner ? out.belt_inner_mps : out.belt_outer_mps);
-    p.right_belt_speed_mps = driveline::Schedule::constant(left_inner ? out.belt_outer_mps : out.belt_inner_mps);
-    const driveline::PrescribedSpeedsDrive drive(p, model.track.drive_wheel_radius_m);
-    o.initial = start;
-    const auto res = simulate(model, drive, o);
-    if (res.status == SimStatus::IntegratorFailed) return out;
-    const HullState& h = res.final_hull;
-    const double speed = std::hypot(h.u_mps, h.v_mps);
-    const auto e = evaluate_hull(model, h, {p.left_belt_speed_mps.value(0), p.right_belt_speed_mps.value(0)});
-    const auto f = drive_forces(e);
-    out.iterations = it;
-    out.speed_mps = speed;
-    out.yaw_rate_radps = h.yaw_rate_radps;
-    out.radius_m = speed / std::abs(h.yaw_rate_radps);
-    out.side_slip_rad = std::atan2(h.v_mps, h.u_mps);
-    out.force_inner_N = left_inner ? f.left : f.right;
-    out.force_outer_N = left_inner ? f.right : f.left;
-    out.lateral_acceleration_mps2 = speed * h.yaw_rate_radps;
-    const bool steady = std::abs(e.du_dt) + std::abs(e.dv_dt) < 1e-7 && std::abs(e.yaw_acceleration_radps2) < 1e-7;
-    if (steady && std::abs(speed / speed_mps - 1.0) < 1e-9) {
-      out.converged = true;
-      return out;
-    }
-    if (!(speed > 0.0)) return out;
-    mean *= speed_mps / speed;
-    start = h;  // continue from the last state: shorter settling
-    start.x_m = start.y_m = 0.0;
-    o.duration_s = 0.5 * settle_time_s;
-  }
-  return out;
-}
 
 namespace {
 std::string resolve(const std::string& scenario_file, const std::string& rel) {
@@ -107,31 +59,40 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
     const driveline::CletracDrive probe(*drive.cletrac, r.model.track.drive_wheel_radius_m);
     const double U = probe.locked_speed_ratio();
     const bool left_inner = drive.cletrac->turn == driveline::TurnSide::Left;
-    // Always the adaptive integrator: a coarse fixed step under study must not change the inputs.
-    const auto circle = stationary_circle(r.model, s.stationary_calibration->speed_mps, U, left_inner, IntegratorOptions{});
-    if (!circle.converged)
-      throw ConfigError(scenario_file, "stationary_calibration.speed_mps",
-                        fmt::format("no stationary circle found at {} m/s (the vehicle does not settle)",
-                                    s.stationary_calibration->speed_mps));
-    const auto st = probe.stationary_torques(circle.force_inner_N, circle.force_outer_N);
-    drive.cletrac->engine_torque_Nm = driveline::Schedule::constant(st.engine_torque_Nm);
-    drive.cletrac->brake_torque_Nm = driveline::Schedule::constant(st.brake_torque_Nm);
-    r.calibration = {{"speed_mps", circle.speed_mps},
-                     {"speed_ratio", U},
-                     {"belt_speed_inner_mps", circle.belt_inner_mps},
-                     {"belt_speed_outer_mps", circle.belt_outer_mps},
-                     {"yaw_rate_radps", circle.yaw_rate_radps},
-                     {"radius_m", circle.radius_m},
-                     {"side_slip_deg", circle.side_slip_rad * 180.0 / std::numbers::pi},
-                     {"lateral_acceleration_mps2", circle.lateral_acceleration_mps2},
-                     {"track_force_inner_N", circle.force_inner_N},
-                     {"track_force_outer_N", circle.force_outer_N},
-                     {"wheel_torque_inner_Nm", st.inner_wheel_torque_Nm},
-                     {"wheel_torque_outer_Nm", st.outer_wheel_torque_Nm},
-                     {"stationary_brake_torque_Nm", st.brake_torque_Nm},
-                     {"engine_torque_Nm", st.engine_torque_Nm},
-                     {"brake_torque_applied_Nm", drive.cletrac->brake_factor * st.brake_torque_Nm},
-                     {"iterations", circle.iterations}};
+    const double speed = s.stationary_calibration->speed_mps;
+    const auto circle = solve_stationary_circle(r.model, speed, U, left_inner);
+    if (!circle.found()) {
+      r.calibration_failure = circle.reason;
+      r.calibration = {{"status", to_string(circle.status)},
+                       {"reason", circle.reason},
+                       {"speed_mps", speed},
+                       {"speed_ratio", U},
+                       {"max_speed_mps", circle.max_speed_mps},
+                       {"iterations", circle.iterations}};
+    } else {
+      const auto st = probe.stationary_torques(circle.force_inner_N, circle.force_outer_N);
+      drive.cletrac->engine_torque_Nm = driveline::Schedule::constant(st.engine_torque_Nm);
+      drive.cletrac->brake_torque_Nm = driveline::Schedule::constant(st.brake_torque_Nm);
+      r.calibration = {{"speed_mps", circle.speed_mps},
+                       {"speed_ratio", U},
+                       {"belt_speed_inner_mps", circle.belt_inner_mps},
+                       {"belt_speed_outer_mps", circle.belt_outer_mps},
+                       {"yaw_rate_radps", circle.yaw_rate_radps},
+                       {"radius_m", circle.radius_m},
+                       {"side_slip_deg", circle.side_slip_rad * 180.0 / std::numbers::pi},
+                       {"lateral_acceleration_mps2", circle.lateral_acceleration_mps2},
+                       {"track_force_inner_N", circle.force_inner_N},
+                       {"track_force_outer_N", circle.force_outer_N},
+                       {"wheel_torque_inner_Nm", st.inner_wheel_torque_Nm},
+                       {"wheel_torque_outer_Nm", st.outer_wheel_torque_Nm},
+                       {"stationary_brake_torque_Nm", st.brake_torque_Nm},
+                       {"engine_torque_Nm", st.engine_torque_Nm},
+                       {"brake_torque_applied_Nm", drive.cletrac->brake_factor * st.brake_torque_Nm},
+                       {"status", to_string(circle.status)},
+                       {"largest_eigenvalue_real_per_s", circle.largest_eigenvalue_real_per_s},
+                       {"iterations", circle.iterations}};
+      if (circle.status == StationaryStatus::Unstable) r.calibration["reason"] = circle.reason;
+    }
   }
   try {
     r.drive = driveline::make_drive(drive, r.vehicle.track.sprocket_radius_m);

@@ -242,6 +242,8 @@ StationaryCircleResult solve_stationary_circle(const PlanarVehicle& model, doubl
                       fmt::format("the speed ratio outer/inner of the belts must be >= 1, got {}", speed_ratio));
   if (!(model.mass_kg > 0.0 && model.yaw_inertia_kgm2 > 0.0 && model.gauge_m > 0.0 && model.gravity_mps2 > 0.0))
     throw ConfigError({}, "model", "the planar vehicle is not built (use make_planar_vehicle)");
+  if (model.contact && model.contact->state_size() > 0)
+    throw ConfigError({}, "contact", "the stationary-circle solver needs a stateless contact model");
 
   StationaryCircleResult out;
   if (speed_ratio == 1.0) {

@@ -121,13 +121,15 @@ double track_force_slope(double beta) {
 }
 
 double slip_radius(double x) {
-  if (!(x >= -1.0 && x <= 1.0)) throw std::domain_error(fmt::format("slip_radius: track force X' = {} outside [-1, 1]", x));
+  if (!(x >= -1.0 && x <= 1.0))
+    throw ConfigError({}, "track_force", fmt::format("slip_radius needs a track force X' in [-1, 1], got {}", x));
   double y = 0.0;
   return slip_radius_warm(x, y);
 }
 
 double operating_condition_limit(double c) {
-  if (!(c > 0.0) || !std::isfinite(c)) throw std::invalid_argument("operating_condition_limit: C/L must be > 0");
+  if (!(c > 0.0) || !std::isfinite(c))
+    throw ConfigError({}, "geometric_ratio", fmt::format("operating_condition_limit needs a finite C/L > 0, got {}", c));
   // At the limit the outer track saturates (X'o = 1, M'o = 0): g(X) = c(2 - X) - M'(beta(X - 1)) = 0.
   // g is decreasing on [0, 1 + X'(c)] (dg/dX = beta_i - c), g(0) = 2c > 0 and g < 0 at the right end.
   double y = 0.0;

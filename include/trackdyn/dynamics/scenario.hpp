@@ -11,6 +11,7 @@
 #include "trackdyn/driveline/drive.hpp"
 #include "trackdyn/dynamics/planar_vehicle.hpp"
 #include "trackdyn/dynamics/simulation.hpp"
+#include "trackdyn/dynamics/stationary.hpp"
 
 namespace trackdyn::dynamics {
 
@@ -111,24 +112,15 @@ struct PreparedRun {
   std::unique_ptr<driveline::DriveModel> drive;
   SimulationOptions options;
   nlohmann::json calibration;  // what stationary_calibration computed (empty otherwise)
+  // Non-empty when stationary_calibration found no stationary circle (a physical status, not bad input:
+  // see solve_stationary_circle): the reason. The drive then has the file's torques and must not be run.
+  std::string calibration_failure;
 };
 
 // Loads, applies `key=value` overrides (scenario paths, e.g. drive.cletrac.brake_factor=1.4; or
 // vehicle.<path> / terrain.<path> for the referenced files), validates and builds. ConfigError names the
-// file and field.
+// file and field. With stationary_calibration the torques come from solve_stationary_circle; when no
+// circle exists, `calibration_failure` says why (no exception).
 PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std::string>& overrides = {});
-
-// Stationary circular motion: belt speeds in the ratio `speed_ratio` (outer/inner, inner = `left_inner`
-// side) adjusted so that the CoG speed settles at `speed_mps`.
-struct StationaryCircle {
-  bool converged = false;
-  double belt_inner_mps = 0, belt_outer_mps = 0;
-  double yaw_rate_radps = 0, radius_m = 0, side_slip_rad = 0, speed_mps = 0;
-  double force_inner_N = 0, force_outer_N = 0;  // longitudinal forces the drive wheels react
-  double lateral_acceleration_mps2 = 0;
-  int iterations = 0;
-};
-StationaryCircle stationary_circle(const PlanarVehicle& model, double speed_mps, double speed_ratio, bool left_inner,
-                                   const IntegratorOptions& integrator, double settle_time_s = 20.0);
 
 }  // namespace trackdyn::dynamics

@@ -20,7 +20,7 @@ double track_force(double beta);
 double slew_moment(double beta);
 // dX'/dbeta = asinh(1/|beta|) - 1/sqrt(1+beta^2) > 0. Note dM'/dX' = -beta exactly.
 double track_force_slope(double beta);
-// Inverse beta(X') for X' in [-1, 1] (+-inf at +-1). Throws std::domain_error outside or for NaN.
+// Inverse beta(X') for X' in [-1, 1] (+-inf at +-1). Throws ConfigError (field track_force) outside or for NaN.
 double slip_radius(double track_force);
 
 // ---- Two tracks: longitudinal X'o + X'i = X'e and yaw (C/L)(X'o - X'i) = M'o + M'i ----
