@@ -3,6 +3,7 @@
 // Gerbert & Olsson brake-turn runs (seed 000 sec. 6.2).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -40,6 +41,43 @@ HullState prescribed_speed_run(const PlanarVehicle& m, const StationaryCircleRes
   const auto r = simulate(m, drive, o);
   EXPECT_NE(r.status, SimStatus::IntegratorFailed) << r.message;
   return r.final_hull;
+}
+// The hull equations at fixed belts integrated by classical RK4 (1 ms) from `s`, suspension states
+// included: independent of the solver's linearisation (the simulator starts its suspension at static
+// equilibrium, so it cannot start exactly on a suspended circle).
+// Returns the largest |r - r_ref| between t_from and t_to.
+double yaw_rate_excursion(const PlanarVehicle& m, HullState s, driveline::SidePair belts, double r_ref, double t_from,
+                          double t_to) {
+  using X = std::array<double, 9>;
+  auto pack = [](const HullState& h) {
+    return X{h.u_mps, h.v_mps, h.yaw_rate_radps, h.heave_m, h.heave_rate_mps, h.roll_rad, h.roll_rate_radps, h.pitch_rad, h.pitch_rate_radps};
+  };
+  auto unpack = [](const X& x) {
+    HullState h;
+    h.u_mps = x[0], h.v_mps = x[1], h.yaw_rate_radps = x[2], h.heave_m = x[3], h.heave_rate_mps = x[4];
+    h.roll_rad = x[5], h.roll_rate_radps = x[6], h.pitch_rad = x[7], h.pitch_rate_radps = x[8];
+    return h;
+  };
+  auto f = [&](const X& x) {
+    const HullState h = unpack(x);
+    const auto e = evaluate_hull(m, h, belts);
+    return X{e.du_dt, e.dv_dt, e.yaw_acceleration_radps2, h.heave_rate_mps, e.heave_acceleration_mps2, h.roll_rate_radps,
+             e.roll_acceleration_radps2, h.pitch_rate_radps, e.pitch_acceleration_radps2};
+  };
+  auto axpy = [](const X& x, double a, const X& d) {
+    X y;
+    for (std::size_t i = 0; i < 9; ++i) y[i] = x[i] + a * d[i];
+    return y;
+  };
+  const double dt = 1e-3;
+  X x = pack(s);
+  double largest = 0.0;
+  for (long k = 1; k <= std::lround(t_to / dt); ++k) {
+    const X k1 = f(x), k2 = f(axpy(x, 0.5 * dt, k1)), k3 = f(axpy(x, 0.5 * dt, k2)), k4 = f(axpy(x, dt, k3));
+    for (std::size_t i = 0; i < 9; ++i) x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    if (static_cast<double>(k) * dt >= t_from) largest = std::max(largest, std::abs(x[2] - r_ref));
+  }
+  return largest;
 }
 }  // namespace
 
@@ -91,6 +129,20 @@ TEST(Stationary, BeyondTheFrictionLimitIsAPhysicalStatus) {
   EXPECT_TRUE(below.found()) << below.reason;
   // Far beyond: the same status.
   EXPECT_EQ(solve_stationary_circle(m, 12.0, 1.5, true).status, StationaryStatus::BeyondFrictionLimit);
+  // Where V(W) has no maximum (CoG 0.3 m towards the inner track) the faster steady states are
+  // sideways drifts with the belts spinning (side-slip -72 deg at 8 m/s): also beyond the limit.
+  auto v = load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml");
+  v.cog.y_m = 0.3;
+  const auto side = make_planar_vehicle(v, load_terrain(TRACKDYN_EXAMPLES_DIR "/terrain/gerbert_olsson_1982.yaml"), {},
+                                        LoadTransfer::None, contact::FrictionLaw::LinearSaturated, 0.01);
+  const auto drift = solve_stationary_circle(side, 8.0, 1.5, true);
+  EXPECT_EQ(drift.status, StationaryStatus::BeyondFrictionLimit);
+  EXPECT_NE(drift.reason.find("drifts sideways"), std::string::npos) << drift.reason;
+  // allowing any side-slip, the drift is found, and it is a steady state of the hull equations
+  const auto any = solve_stationary_circle(side, 8.0, 1.5, true, 180.0);
+  ASSERT_TRUE(any.found()) << any.reason;
+  EXPECT_LT(any.side_slip_rad, -60.0 * std::numbers::pi / 180.0);
+  EXPECT_LT(any.residual, 1e-8);
 }
 
 TEST(Stationary, LateralAccelerationNeverExceedsMuG) {
@@ -157,6 +209,7 @@ TEST(Stationary, BadArgumentsAreConfigErrors) {
   EXPECT_EQ(field(std::nan(""), 1.5), "speed_mps");
   EXPECT_EQ(field(4.0, 0.9), "speed_ratio");
   EXPECT_EQ(field(4.0, std::numeric_limits<double>::infinity()), "speed_ratio");
+  EXPECT_THROW(solve_stationary_circle(m, 4.0, 1.5, true, 0.0), ConfigError);
   EXPECT_THROW(solve_stationary_circle(PlanarVehicle{}, 4.0, 1.5, true), ConfigError);
 }
 
@@ -180,6 +233,42 @@ TEST(Stationary, StabilityFromTheEigenvaluesAgreesWithADisturbedRun) {
   o.duration_s = 8.0 / -c.largest_eigenvalue_real_per_s;
   const auto r = simulate(m, drive, o);
   EXPECT_NEAR(r.final_hull.yaw_rate_radps, c.yaw_rate_radps, 1e-3 * 0.1 * c.yaw_rate_radps);
+}
+
+TEST(Stationary, AnUnstableCircleIsReportedAsSuchAndADisturbanceGrows) {
+  // CoG 0.5 m aft on the suspension, tight turn (U = 10) at 2 m/s: the circle exists but a pitch/yaw
+  // oscillation grows (a complex pair in the right half-plane). Checked by integrating the hull
+  // equations from the circle with a 1e-6 disturbance: it grows at the rate the eigenvalues give, and
+  // on the stable 4 m/s circle of the bundled vehicle it decays at the rate they give.
+  auto v = load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml");
+  const auto t = load_terrain(TRACKDYN_EXAMPLES_DIR "/terrain/gerbert_olsson_1982.yaml");
+  const auto stable_model = make_planar_vehicle(v, t, {}, LoadTransfer::Suspension, contact::FrictionLaw::LinearSaturated, 0.01);
+  v.cog.x_m = -0.5;
+  const auto aft = make_planar_vehicle(v, t, {}, LoadTransfer::Suspension, contact::FrictionLaw::LinearSaturated, 0.01);
+  const auto u = solve_stationary_circle(aft, 2.0, 10.0, true);
+  ASSERT_EQ(u.status, StationaryStatus::Unstable) << u.reason;
+  EXPECT_TRUE(u.found());
+  EXPECT_EQ(u.reason.rfind("unstable", 0), 0u);
+  EXPECT_GT(u.largest_eigenvalue_real_per_s, 0.0);
+  const auto s = solve_stationary_circle(stable_model, 4.0, 1.5, true);
+  ASSERT_EQ(s.status, StationaryStatus::Stable);
+  for (const auto* c : {&u, &s}) {
+    const auto& m = c == &u ? aft : stable_model;
+    HullState start = c->hull;
+    const double d0 = 1e-6 * c->yaw_rate_radps;
+    start.yaw_rate_radps += d0;
+    // The disturbance oscillates: its envelope over one-second windows, once the slowest mode
+    // dominates, grows (or decays) at the rate of the eigenvalue with the largest real part.
+    const double t1 = c == &u ? 8.0 : 2.0, t2 = t1 + 4.0;
+    const driveline::SidePair belts{c->belt_inner_mps, c->belt_outer_mps};
+    const double e1 = yaw_rate_excursion(m, start, belts, c->yaw_rate_radps, t1, t1 + 1.0);
+    const double e2 = yaw_rate_excursion(m, start, belts, c->yaw_rate_radps, t2, t2 + 1.0);
+    const double rate = std::log(e2 / e1) / (t2 - t1);
+    EXPECT_NEAR(rate, c->largest_eigenvalue_real_per_s, 0.15 * std::abs(c->largest_eigenvalue_real_per_s));
+    if (c == &u) {
+      EXPECT_GT(e2, 100.0 * d0);
+    }
+  }
 }
 
 TEST(Stationary, SuspensionStatesAreSolvedToo) {

@@ -60,7 +60,8 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
     const double U = probe.locked_speed_ratio();
     const bool left_inner = drive.cletrac->turn == driveline::TurnSide::Left;
     const double speed = s.stationary_calibration->speed_mps;
-    const auto circle = solve_stationary_circle(r.model, speed, U, left_inner);
+    // The scenario's spin-out criterion also bounds the side-slip of an ordinary circle.
+    const auto circle = solve_stationary_circle(r.model, speed, U, left_inner, s.stability.max_side_slip_deg);
     if (!circle.found()) {
       r.calibration_failure = circle.reason;
       r.calibration = {{"status", to_string(circle.status)},

@@ -234,12 +234,15 @@ Mat ode_jacobian(Problem& p, const HullState& s0, double W) {
 }  // namespace
 
 StationaryCircleResult solve_stationary_circle(const PlanarVehicle& model, double speed_mps, double speed_ratio,
-                                               bool left_inner) {
+                                               bool left_inner, double max_side_slip_growth_deg) {
   if (!(std::isfinite(speed_mps) && speed_mps > 0.0))
     throw ConfigError({}, "speed_mps", fmt::format("the stationary circle needs a CoG speed > 0 m/s, got {}", speed_mps));
   if (!(std::isfinite(speed_ratio) && speed_ratio >= 1.0))
     throw ConfigError({}, "speed_ratio",
                       fmt::format("the speed ratio outer/inner of the belts must be >= 1, got {}", speed_ratio));
+  if (!(max_side_slip_growth_deg > 0.0 && max_side_slip_growth_deg <= 180.0))
+    throw ConfigError({}, "max_side_slip_growth_deg",
+                      fmt::format("expected a side-slip growth in (0, 180] deg, got {}", max_side_slip_growth_deg));
   if (!(model.mass_kg > 0.0 && model.yaw_inertia_kgm2 > 0.0 && model.gauge_m > 0.0 && model.gravity_mps2 > 0.0))
     throw ConfigError({}, "model", "the planar vehicle is not built (use make_planar_vehicle)");
   if (model.contact && model.contact->state_size() > 0)
@@ -280,15 +283,18 @@ StationaryCircleResult solve_stationary_circle(const PlanarVehicle& model, doubl
 
   // 2. Continuation in the mean belt speed W (secant predictor; steps limited to 1 deg of side-slip
   //    change so that the fold of V(W) is resolved) until the CoG speed brackets the requested one.
-  //    The first maximum of V(W) is the friction limit: past it the belts spin and the hull slides
-  //    sideways, and no stationary circle of the ordinary branch exists.
+  //    The friction limit ends the ordinary circles: the first maximum of V(W) (a fold), or, where
+  //    V(W) keeps rising, the side-slip growing by more than max_side_slip_growth_deg from the slow
+  //    circle's: beyond either the belts spin and the hull drifts sideways.
   std::optional<Point> prev, prev2;
   const double direction = cur->speed < V ? 1.0 : -1.0;
   double dW = direction * 0.25 * W;
   const double W_cap = 20.0 * V + 10.0;  // belts far faster than the hull: friction long exhausted
   const double max_slip_change = 1.0 * std::numbers::pi / 180.0;
   auto slip = [](const Point& q) { return std::atan2(q.y(1), q.y(0)); };
-  bool bracketed = (cur->speed - V) * direction >= 0.0, fold = false;
+  const double slip0 = slip(*cur), drift_slip = max_side_slip_growth_deg * std::numbers::pi / 180.0;
+  auto drifting = [&](const Point& q) { return std::abs(slip(q) - slip0) > drift_slip; };
+  bool bracketed = (cur->speed - V) * direction >= 0.0, fold = false, ended = false, drift = false;
   std::string stop;
   while (!bracketed) {
     const double W_next = cur->W + dW;
@@ -307,6 +313,7 @@ StationaryCircleResult solve_stationary_circle(const PlanarVehicle& model, doubl
       dW *= 0.5;
       if (std::abs(dW) < 1e-7 * std::abs(cur->W)) {
         stop = fmt::format("the steady state at prescribed belt speeds ends at a mean belt speed of {:.6g} m/s", cur->W);
+        ended = true;
         break;
       }
       continue;
@@ -318,15 +325,33 @@ StationaryCircleResult solve_stationary_circle(const PlanarVehicle& model, doubl
       fold = true;
       break;
     }
+    if (drifting(*cur) && (cur->speed - V) * direction < 0.0) {
+      drift = true;
+      break;
+    }
     bracketed = (cur->speed - V) * direction >= 0.0;
     if (its <= 4 && std::abs(slip(*cur) - slip(*prev)) < 0.25 * max_slip_change) dW *= 1.5;
     dW = direction * std::min(std::abs(dW), 0.5 * cur->W);
   }
 
+  auto drift_reason = [&](const Point& top) {
+    const double a = top.speed * std::abs(top.y(2));
+    return fmt::format(
+        "beyond the friction limit: at the speed ratio {:.4g} stationary circles end at a CoG speed of about {:.4g} m/s "
+        "(lateral acceleration {:.3g} m/s^2 = {:.2f} mu g): beyond, the side-slip grows by more than {:.3g} deg from "
+        "the slow circle's - the belts spin and the hull drifts sideways (a spin-out) - so {:.4g} m/s is out of reach",
+        speed_ratio, top.speed, a, a / mu_g, max_side_slip_growth_deg, V);
+  };
   if (!bracketed) {
     finish_counts();
     if (direction < 0.0) {
       out.reason = fmt::format("no stationary circle: the CoG speed does not fall to {:.4g} m/s ({})", V, stop);
+      return out;
+    }
+    if (ended) {
+      out.max_speed_mps = std::max(cur->speed, prev ? prev->speed : 0.0);
+      out.reason = fmt::format("no stationary circle: {}, where the CoG speed is {:.4g} m/s, below the requested {:.4g} m/s",
+                               stop, cur->speed, V);
       return out;
     }
     // The highest speed: the vertex of the parabola through the last three points (V(W) near its
@@ -357,6 +382,8 @@ StationaryCircleResult solve_stationary_circle(const PlanarVehicle& model, doubl
           "{:.4g} m/s is out of reach",
           speed_ratio, top.speed, top.speed / std::abs(top.y(2)), slip(top) * 180.0 / std::numbers::pi, a, a / mu_g,
           mu_g, V);
+    else if (drift)
+      out.reason = drift_reason(top);
     else
       out.reason = fmt::format(
           "beyond the friction limit: at the speed ratio {:.4g} the CoG speed stays below {:.4g} m/s (lateral "
@@ -413,6 +440,15 @@ StationaryCircleResult solve_stationary_circle(const PlanarVehicle& model, doubl
     x(n) = hi.W;
   }
   out.residual = full(x).lpNorm<Eigen::Infinity>();
+  if (const Point sol{x.head(n), x(n), V}; drifting(sol)) {
+    const Point& top = prev && !drifting(*prev) ? *prev : sol;
+    out.status = StationaryStatus::BeyondFrictionLimit;
+    out.max_speed_mps = top.speed;
+    out.max_speed_lateral_acceleration_mps2 = top.speed * std::abs(top.y(2));
+    out.reason = drift_reason(top);
+    finish_counts();
+    return out;
+  }
 
   // 4. The circle, its forces and its stability.
   const double Wsol = x(n);

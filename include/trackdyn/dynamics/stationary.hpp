@@ -44,9 +44,12 @@ struct StationaryCircleResult {
 
 // Belt speeds inner = 2 W / (1 + U), outer = U inner (U = `speed_ratio` = outer/inner, inner track on
 // the left when `left_inner`), with the mean belt speed W and the hull velocity (u, v, r) such that the
-// hull accelerations vanish and the CoG speed is `speed_mps`. Bad arguments (speed not > 0, U not >= 1,
-// a model that is not valid) throw ConfigError; everything physical is a status.
+// hull accelerations vanish and the CoG speed is `speed_mps`. The ordinary circles end at the friction
+// limit: the first maximum of the CoG speed along the belt speed, or where the side-slip has grown by
+// more than `max_side_slip_growth_deg` from the slow circle's (a sideways drift; the default is the
+// transient runs' spin-out criterion). Bad arguments (speed not > 0, U not >= 1, a model that is not
+// valid) throw ConfigError; everything physical is a status.
 StationaryCircleResult solve_stationary_circle(const PlanarVehicle& model, double speed_mps, double speed_ratio,
-                                               bool left_inner);
+                                               bool left_inner, double max_side_slip_growth_deg = 30.0);
 
 }  // namespace trackdyn::dynamics
