@@ -12,6 +12,7 @@
 #include "trackdyn/driveline/drive.hpp"
 #include "trackdyn/dynamics/planar_vehicle.hpp"
 #include "trackdyn/dynamics/simulation.hpp"
+#include "trackdyn/dynamics/stationary.hpp"
 
 namespace trackdyn::dynamics {
 
@@ -118,6 +119,10 @@ struct PreparedRun {
   // What stationary_calibration computed, as named values in SI units (empty otherwise).
   std::vector<std::pair<std::string, double>> calibration;
   double calibration_value(const std::string& name) const;  // ConfigError if absent
+  std::string calibration_status;  // "stable", "unstable", "beyond_friction_limit", ... (empty: no calibration)
+  // Non-empty when stationary_calibration found no stationary circle (a physical status, not bad input:
+  // see solve_stationary_circle): the reason. The drive then has the file's torques and must not be run.
+  std::string calibration_failure;
 };
 
 // The planar model's registry entry: loads the scenario (prepare_run) and builds a PlanarModel.
@@ -125,20 +130,8 @@ analysis::PreparedScenario prepare_planar(const std::string& scenario_file, cons
 
 // Loads, applies `key=value` overrides (scenario paths, e.g. drive.cletrac.brake_factor=1.4; or
 // vehicle.<path> / terrain.<path> for the referenced files), validates and builds. ConfigError names the
-// file and field.
+// file and field. With stationary_calibration the torques come from solve_stationary_circle; when no
+// circle exists, `calibration_failure` says why (no exception).
 PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std::string>& overrides = {});
-
-// Stationary circular motion: belt speeds in the ratio `speed_ratio` (outer/inner, inner = `left_inner`
-// side) adjusted so that the CoG speed settles at `speed_mps`.
-struct StationaryCircle {
-  bool converged = false;
-  double belt_inner_mps = 0, belt_outer_mps = 0;
-  double yaw_rate_radps = 0, radius_m = 0, side_slip_rad = 0, speed_mps = 0;
-  double force_inner_N = 0, force_outer_N = 0;  // longitudinal forces the drive wheels react
-  double lateral_acceleration_mps2 = 0;
-  int iterations = 0;
-};
-StationaryCircle stationary_circle(const PlanarVehicle& model, double speed_mps, double speed_ratio, bool left_inner,
-                                   const IntegratorOptions& integrator, double settle_time_s = 20.0);
 
 }  // namespace trackdyn::dynamics
