@@ -71,7 +71,11 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
     const bool left_inner = drive.cletrac->turn == driveline::TurnSide::Left;
     const double speed = s.stationary_calibration->speed_mps;
     // The scenario's spin-out criterion also bounds the side-slip of an ordinary circle.
-    const auto circle = solve_stationary_circle(r.model, speed, U, left_inner, s.stability.max_side_slip_deg);
+    // A contact model with states (bristles, shear cells) is calibrated on the track module of the same
+    // geometry: in steady sliding its forces are the Coulomb forces the module gives.
+    PlanarVehicle calib = r.model;
+    if (calib.contact->state_size() > 0) calib.contact = std::make_shared<const contact::TrackModuleContact>(calib.track);
+    const auto circle = solve_stationary_circle(calib, speed, U, left_inner, s.stability.max_side_slip_deg);
     if (!circle.found()) {
       r.calibration_failure = circle.reason;
       r.calibration_status = to_string(circle.status);

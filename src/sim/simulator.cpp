@@ -59,6 +59,12 @@ struct Simulator::Impl {
   double t_int = 0.0;
   State x_int;
   bool restart = true;  // the integrator must (re)start from (t, x): at the start, after events, inputs
+  // A discontinuity (event k >= 0, or a breakpoint: k = -1) located inside the last dopri5 step but
+  // beyond the end time asked for: applied when the run gets there, so that stopping on the way does
+  // not change the integration.
+  bool pending = false;
+  int pending_k = -1;
+  double pending_t = 0.0;
   std::optional<Dopri> dopri;
   std::vector<double> g_prev, g_new, g_tmp;
   State tmp, y_out, x_stop;
@@ -218,6 +224,25 @@ struct Simulator::Impl {
     };
     while (t < t_end - 1e-15) {
       if (restart) start_here();
+      if (pending) {
+        if (pending_t > t_end) {  // still beyond: interpolate to the end time
+          samples_until(t_end, state_at);
+          dopri->calc_state(t_end, tmp);
+          x = tmp;
+          t = t_end;
+          return true;
+        }
+        samples_until(pending_t, state_at);
+        x = state_at(pending_t);
+        t = pending_t;
+        pending = false;
+        if (pending_k >= 0) apply_event(pending_k, t);
+        else resolve(t);
+        if (observer && t < horizon - 1e-12) emit(t, x);
+        restart = true;
+        report_progress(t);
+        continue;
+      }
       // The integrator may already be past t_end (a previous advance_to ended inside a step).
       if (t_int >= t_end - 1e-15) {
         dopri->calc_state(t_end, tmp);
@@ -280,11 +305,13 @@ struct Simulator::Impl {
         t = t_int;
         continue;
       }
-      if (t_cut > t_end) {  // the discontinuity lies beyond the requested end: stop there, restart later
+      if (t_cut > t_end) {  // the discontinuity lies beyond the requested end: keep it for later
+        pending = true;
+        pending_k = k;
+        pending_t = t_cut;
         dopri->calc_state(t_end, tmp);
         x = tmp;
         t = t_end;
-        restart = true;
         return true;
       }
       x = state_at(t_cut);
@@ -404,6 +431,7 @@ void Simulator::initialize(double t0, std::span<const double> x0, int mode) {
   s.wall0 = std::chrono::steady_clock::now();
   s.resolve(t0);
   s.restart = true;
+  s.pending = false;
   s.next_k = s.interval > 0.0 ? static_cast<long>(std::floor(t0 / s.interval + 1e-9)) + 1 : 1;
   s.emit(t0, s.x);
 }
@@ -440,6 +468,7 @@ void Simulator::set_input(std::size_t index, double value) {
   s.data->inputs[index] = value;
   s.resolve(s.t);
   s.restart = true;  // the right-hand side jumps here
+  s.pending = false;  // a discontinuity located with the old inputs no longer holds
 }
 
 void Simulator::set_input(std::string_view name, double value) {

@@ -22,7 +22,7 @@ namespace trackdyn::contact {
 struct BristleParams {
   double stiffness_per_m = 1000.0;     // sigma0: tangential stiffness per unit normal load
   double damping_s_per_m = 20.0;       // sigma1: micro-damping per unit normal load (near stick)
-  double damping_speed_mps = 0.01;     // v_d: sliding speed above which the micro-damping fades
+  double damping_speed_mps = 0.1;      // v_d: sliding speed above which the micro-damping fades
 
   template <class V>
   void visit(V& v) {

@@ -1,0 +1,167 @@
+// The model interface, the step API and the stateful (bristle) contact model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/contact/bristle.hpp"
+#include "trackdyn/driveline/prescribed.hpp"
+#include "trackdyn/dynamics/planar_model.hpp"
+#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/sim/simulator.hpp"
+
+using namespace trackdyn;
+
+namespace {
+const std::string kScenarios = TRACKDYN_EXAMPLES_DIR "/scenarios/";
+
+Vehicle go_vehicle() { return load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml"); }
+Terrain go_terrain() { return load_terrain(TRACKDYN_EXAMPLES_DIR "/terrain/gerbert_olsson_1982.yaml"); }
+
+std::shared_ptr<const driveline::DriveModel> belts(double left, double right) {
+  driveline::PrescribedSpeedsParams p;
+  p.left_belt_speed_mps = driveline::Schedule::constant(left);
+  p.right_belt_speed_mps = driveline::Schedule::constant(right);
+  return std::make_shared<driveline::PrescribedSpeedsDrive>(p, 0.275);
+}
+
+dynamics::ContactFactory bristle(contact::BristleParams b = {}) {
+  return [b](const contact::TrackModuleParams& g) { return std::make_shared<const contact::BristleContact>(g, b); };
+}
+
+dynamics::PlanarVehicle vehicle_on(double slope_deg, const dynamics::ContactFactory& c, double mu = 0.8) {
+  auto t = go_terrain();
+  t.friction_coefficient = mu;
+  dynamics::Slope s;
+  s.angle_deg = slope_deg;
+  return dynamics::make_planar_vehicle(go_vehicle(), t, s, dynamics::LoadTransfer::None,
+                                       contact::FrictionLaw::LinearSaturated, 0.01, {}, c);
+}
+}  // namespace
+
+TEST(StepApi, OneMillisecondStepsFromOutsideMatchSimulate) {
+  // The same brake turn driven from outside in 1 ms steps (reading outputs after each) and by simulate():
+  // the step API continues the same integration, so the two agree to far below the tolerance.
+  const auto prep = analysis::prepare_scenario(kScenarios + "brake_turn_kb1.3.yaml");
+  auto opt = prep.options();
+  opt.output_interval_s = 0.0;
+  const auto ref = sim::simulate(*prep.model, opt);
+  sim::Simulator s(*prep.model, opt.integrator);
+  s.initialize();
+  const auto yaw = *find_variable(prep.model->output_variables(), "yaw_rate_radps");
+  double yaw_max = 0.0;
+  for (int k = 1; k <= 10000; ++k) {
+    ASSERT_TRUE(s.advance_to(1e-3 * k));
+    ASSERT_NEAR(s.time(), 1e-3 * k, 1e-12);
+    yaw_max = std::max(yaw_max, s.outputs()[yaw]);
+  }
+  ASSERT_EQ(ref.final_state.size(), s.state().size());
+  for (std::size_t i = 0; i < ref.final_state.size(); ++i)
+    EXPECT_NEAR(s.state()[i], ref.final_state[i], 1e-7 * (1.0 + std::abs(ref.final_state[i]))) << i;
+  ASSERT_EQ(s.events().size(), ref.events.size());
+  EXPECT_NEAR(s.events().at(0).t, ref.events.at(0).t, 1e-9);
+  EXPECT_GT(yaw_max, 0.7);
+}
+
+TEST(StepApi, InputsChangeBetweenSteps) {
+  // Prescribed belt speeds declared as inputs: setting them from outside turns the vehicle exactly as a
+  // schedule with the same values does.
+  const auto m = vehicle_on(0.0, {});
+  const dynamics::PlanarModel straight(m, belts(2.0, 2.0), {.u_mps = 2.0});
+  sim::Simulator s(straight, {});
+  s.initialize();
+  ASSERT_TRUE(s.advance_to(1.0));
+  s.set_input("left_belt_speed_mps", 1.0);
+  s.set_input("right_belt_speed_mps", 3.0);
+  ASSERT_TRUE(s.advance_to(6.0));
+  // reference: the turn from the state reached at 1 s
+  const dynamics::PlanarModel turning(m, belts(1.0, 3.0), {.u_mps = 2.0});
+  sim::Simulator r(turning, {});
+  std::vector<double> x1(s.state().size());
+  {
+    sim::Simulator a(straight, {});
+    a.initialize();
+    ASSERT_TRUE(a.advance_to(1.0));
+    x1.assign(a.state().begin(), a.state().end());
+  }
+  r.initialize(1.0, x1, 0);
+  ASSERT_TRUE(r.advance_to(6.0));
+  for (std::size_t i = 0; i < x1.size(); ++i) EXPECT_NEAR(s.state()[i], r.state()[i], 1e-6 * (1 + std::abs(r.state()[i])));
+  EXPECT_GT(s.output("yaw_rate_radps"), 0.3);
+  EXPECT_THROW(s.set_input("throttle", 1.0), ConfigError);
+}
+
+TEST(Bristle, ParkedOnTwentyDegreesDoesNotCreep) {
+  // Velocity regularisation creeps at v_reg tan(theta)/mu (0.27 m per minute on 20 deg at 0.01 m/s);
+  // the bristle state holds the load like a stiff spring: < 1 mm in 60 s.
+  const auto creep = dynamics::PlanarModel(vehicle_on(20.0, {}), belts(0.0, 0.0), {});
+  const auto held = dynamics::PlanarModel(vehicle_on(20.0, bristle()), belts(0.0, 0.0), {});
+  const auto rc = sim::simulate(creep, {60.0, 0.0, {}});
+  const auto rb = sim::simulate(held, {60.0, 0.0, {}});
+  ASSERT_EQ(rb.status, sim::Status::Completed) << rb.message;
+  const double moved_reg = std::hypot(rc.final_state[0], rc.final_state[1]);
+  const double moved_bristle = std::hypot(rb.final_state[0], rb.final_state[1]);
+  EXPECT_GT(moved_reg, 0.1);
+  EXPECT_LT(moved_bristle, 1e-3);
+  // The analytic hold for monotone loading: the bristle deflects to z = tan(theta)/sigma0 while the pad
+  // slides x = integral dz / (1 - sigma0 z / mu) = -(mu/sigma0) ln(1 - tan(theta)/mu).
+  const double mu = 0.8, s0 = contact::BristleParams{}.stiffness_per_m;
+  const double x = -(mu / s0) * std::log(1.0 - std::tan(20.0 * std::numbers::pi / 180.0) / mu);
+  EXPECT_NEAR(moved_bristle, x, 0.03 * x);
+  // and it is at rest
+  EXPECT_LT(std::hypot(rb.final_state[3], rb.final_state[4]), 1e-6);
+}
+
+TEST(Bristle, BrakeTurnYawRateAtLockMatchesTheRegularisedModule) {
+  const auto reg = analysis::prepare_scenario(kScenarios + "brake_turn_kb1.3.yaml");
+  const auto bri = analysis::prepare_scenario(kScenarios + "brake_turn_kb1.3.yaml", {"contact.model=bristle"});
+  auto o = reg.options();
+  o.output_interval_s = 0.0;
+  o.duration_s = 3.0;
+  const auto a = sim::simulate(*reg.model, o);
+  const auto b = sim::simulate(*bri.model, o);
+  ASSERT_FALSE(a.events.empty());
+  ASSERT_FALSE(b.events.empty());
+  const auto yaw = *find_variable(reg.model->state_variables(), "yaw_rate_radps");
+  const auto yaw_b = *find_variable(bri.model->state_variables(), "yaw_rate_radps");
+  EXPECT_NEAR(b.events[0].x[yaw_b] / a.events[0].x[yaw], 1.0, 0.01);
+  EXPECT_NEAR(b.events[0].t, a.events[0].t, 0.1);
+}
+
+TEST(Bristle, WithoutFrictionMomentumAndEnergyAreConserved) {
+  const auto m = vehicle_on(0.0, [](contact::TrackModuleParams g) {
+    g.mu_longitudinal = g.mu_lateral = 0.0;
+    return std::make_shared<const contact::BristleContact>(g, contact::BristleParams{});
+  });
+  const dynamics::PlanarModel pm(m, belts(1.0, 3.0), {.x_m = 2.0, .u_mps = 3.0, .v_mps = 0.4, .yaw_rate_radps = 0.7},
+                                 {.max_side_slip_deg = 180.0});
+  const double e0 = dynamics::hull_kinetic_energy(m, pm.hull_state(std::vector<double>{2.0, 0, 0, 3.0, 0.4, 0.7}));
+  const auto r = sim::simulate(pm, {5.0, 0.0, {}});
+  EXPECT_NEAR(dynamics::hull_kinetic_energy(m, pm.hull_state(r.final_state)), e0, 1e-6 * e0);
+}
+
+TEST(Bristle, KineticPlusElasticEnergyNeverIncreasesWithTheDriveOff) {
+  // Free-rolling tracks (zero torques) on a level plane: the hull's kinetic energy, the drive's and the
+  // bristles' elastic energy together can only be dissipated.
+  auto t = go_terrain();
+  const auto m = dynamics::make_planar_vehicle(go_vehicle(), t, {}, dynamics::LoadTransfer::None,
+                                               contact::FrictionLaw::LinearSaturated, 0.01, {}, bristle());
+  driveline::PrescribedTorquesParams p;
+  p.left_torque_Nm = driveline::Schedule::constant(0.0);
+  p.right_torque_Nm = driveline::Schedule::constant(0.0);
+  p.wheel_inertia_kgm2 = 2.0;
+  const dynamics::PlanarModel pm(m, std::make_shared<driveline::PrescribedTorquesDrive>(p, 0.275),
+                                 {.u_mps = 3.0, .v_mps = 0.5, .yaw_rate_radps = 0.6}, {.max_side_slip_deg = 180.0});
+  const auto& outs = pm.output_variables();
+  const auto ke = *find_variable(outs, "hull_energy_J"), de = *find_variable(outs, "drive_energy_J"),
+             ce = *find_variable(outs, "contact_energy_J");
+  double prev = INFINITY;
+  int rises = 0;
+  sim::simulate(pm, {8.0, 0.01, {}}, [&](const sim::Sample& s) {
+    const double e = s.y[ke] + s.y[de] + s.y[ce];
+    if (e > prev + 1e-6 * (1.0 + prev)) ++rises;
+    prev = e;
+  });
+  EXPECT_EQ(rises, 0);
+}
