@@ -21,6 +21,10 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# SUNDIALS CVODE (Debian's libsundials-dev ships no CMake package): the implicit integrator.
+find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+find_library(SUNDIALS_CVODE_LIB sundials_cvode REQUIRED)
+find_library(SUNDIALS_NVECSERIAL_LIB sundials_nvecserial REQUIRED)
 
 # Warnings apply to project targets only (never to third-party headers, which are SYSTEM).
 add_library(trackdyn_warnings INTERFACE)
@@ -44,8 +48,9 @@ target_include_directories(trackdyn PUBLIC
 target_compile_features(trackdyn PUBLIC cxx_std_20)
 target_link_libraries(trackdyn
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp fmt::fmt Boost::headers
+  PRIVATE yaml-cpp fmt::fmt Boost::headers ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB}
           $<BUILD_INTERFACE:trackdyn_warnings>)
+target_include_directories(trackdyn SYSTEM PRIVATE ${SUNDIALS_INCLUDE_DIR})
 set_target_properties(trackdyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Where the CLI finds its plotting script: next to the sources in the build tree, in share/ when installed.

@@ -2,7 +2,12 @@
 // cost linear in simulated time and in road-wheel count).
 #include <benchmark/benchmark.h>
 
+#include <string>
+
+#include "trackdyn/analysis/registry.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/io/csv_format.hpp"
+#include "trackdyn/sim/simulator.hpp"
 
 using namespace trackdyn;
 
@@ -69,3 +74,45 @@ static void BM_StationaryCircle(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StationaryCircle)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The stiff case: 10 s from rest (straight running inside the regularisation band, then a steady turn),
+// output off, with the explicit and the implicit method. Target: within 2x the brake turn's CPU time.
+static void BM_StartFromRest10s(benchmark::State& state) {
+  const bool implicit = state.range(0) == 1;
+  static const auto prep = analysis::prepare_scenario(TRACKDYN_EXAMPLES_DIR "/scenarios/start_from_rest_then_turn.yaml");
+  auto opt = prep.options();
+  opt.output_interval_s = 0.0;
+  opt.integrator.method = implicit ? sim::IntegrationMethod::Cvode : sim::IntegrationMethod::Dopri5;
+  for (auto _ : state) {
+    auto res = sim::simulate(*prep.model, opt);
+    benchmark::DoNotOptimize(res);
+    state.counters["steps"] = static_cast<double>(res.stats.steps);
+    state.counters["rhs"] = static_cast<double>(res.stats.rhs_evaluations);
+  }
+  state.SetLabel(implicit ? "cvode" : "dopri5");
+}
+BENCHMARK(BM_StartFromRest10s)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Output cost: the kb = 1.3 run with its 100 Hz samples formatted as CSV text in memory (what
+// `trackdyn run --out` writes), against the same run with output off (BM_BrakeTurn10s/10).
+static void BM_BrakeTurn10sWithCsv(benchmark::State& state) {
+  static const auto prep = analysis::prepare_scenario(TRACKDYN_EXAMPLES_DIR "/scenarios/brake_turn_kb1.3.yaml");
+  const auto opt = prep.options();
+  std::string text;
+  for (auto _ : state) {
+    text.clear();
+    char buf[40];
+    auto res = sim::simulate(*prep.model, opt, [&](const sim::Sample& s) {
+      text.append(buf, io::format_number7(s.t, buf));
+      for (double v : s.y) {
+        text.push_back(',');
+        text.append(buf, io::format_number7(v, buf));
+      }
+      text.push_back('\n');
+    });
+    benchmark::DoNotOptimize(res);
+    benchmark::DoNotOptimize(text.data());
+  }
+  state.counters["bytes"] = static_cast<double>(text.size());
+}
+BENCHMARK(BM_BrakeTurn10sWithCsv)->Unit(benchmark::kMillisecond);

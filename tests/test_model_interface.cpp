@@ -165,3 +165,25 @@ TEST(Bristle, KineticPlusElasticEnergyNeverIncreasesWithTheDriveOff) {
   });
   EXPECT_EQ(rises, 0);
 }
+
+TEST(Integrators, CvodeAgreesWithDopri5OnTheStiffStartAndTheBrakeTurn) {
+  // The implicit BDF method and the explicit one solve the same equations: final states and event times
+  // agree to the tolerances' order.
+  for (const char* f : {"start_from_rest_then_turn.yaml", "brake_turn_kb1.3.yaml"}) {
+    const auto prep = analysis::prepare_scenario(kScenarios + f);
+    auto o = prep.options();
+    o.output_interval_s = 0.0;
+    o.integrator.relative_tolerance = 1e-8;
+    o.integrator.absolute_tolerance = 1e-10;
+    const auto a = sim::simulate(*prep.model, o);
+    o.integrator.method = sim::IntegrationMethod::Cvode;
+    const auto b = sim::simulate(*prep.model, o);
+    ASSERT_EQ(a.status, sim::Status::Completed) << f;
+    ASSERT_EQ(b.status, sim::Status::Completed) << f << b.message;
+    for (std::size_t i = 3; i < 6; ++i)  // velocities
+      EXPECT_NEAR(b.final_state[i], a.final_state[i], 2e-4 * (1.0 + std::abs(a.final_state[i]))) << f << " state " << i;
+    ASSERT_EQ(a.events.size(), b.events.size()) << f;
+    for (std::size_t k = 0; k < a.events.size(); ++k) EXPECT_NEAR(a.events[k].t, b.events[k].t, 1e-3) << f;
+    EXPECT_LT(b.stats.rhs_evaluations, a.stats.rhs_evaluations) << f;
+  }
+}

@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 
+#include "stepper.hpp"
 #include "trackdyn/core/error.hpp"
 
 namespace trackdyn::sim {
@@ -44,6 +45,26 @@ struct Rhs {
 };
 
 using Dopri = odeint::dense_output_runge_kutta<odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<State>>>;
+
+using detail::Stepper;
+
+class DopriStepper final : public Stepper {
+ public:
+  DopriStepper(const IntegratorOptions& o, Rhs& rhs)
+      : d_(odeint::make_dense_output(o.absolute_tolerance, o.relative_tolerance, o.max_step_s,
+                                     odeint::runge_kutta_dopri5<State>())),
+        rhs_(rhs) {}
+  void initialize(const State& x, double t, double dt) override { d_.initialize(x, t, dt); }
+  void set_stop_time(double) override {}  // dopri5 steps over it; the loop cuts the step on the dense output
+  double step() override { return d_.do_step(std::ref(rhs_)).second; }
+  void state_at(double t, State& out) override { d_.calc_state(t, out); }
+  const State& current_state() override { return d_.current_state(); }
+  double suggested_step() const override { return d_.current_time_step(); }
+
+ private:
+  Dopri d_;
+  Rhs& rhs_;
+};
 }  // namespace
 
 struct Simulator::Impl {
@@ -65,7 +86,7 @@ struct Simulator::Impl {
   bool pending = false;
   int pending_k = -1;
   double pending_t = 0.0;
-  std::optional<Dopri> dopri;
+  std::unique_ptr<Stepper> stepper;
   std::vector<double> g_prev, g_new, g_tmp;
   State tmp, y_out, x_stop;
   std::vector<double> breakpoints;
@@ -208,18 +229,28 @@ struct Simulator::Impl {
     events_at(t, x, g_prev);
     x_int = x;
     t_int = t;
-    if (opt.method == IntegrationMethod::Dopri5) {
-      if (!dopri)
-        dopri.emplace(odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance, opt.max_step_s,
-                                                odeint::runge_kutta_dopri5<State>()));
-      dopri->initialize(x, t, std::clamp(dt_hint, opt.min_step_s, opt.max_step_s));
+    if (opt.method != IntegrationMethod::FixedRk4) {
+      if (!stepper) {
+        if (opt.method == IntegrationMethod::Dopri5) stepper = std::make_unique<DopriStepper>(opt, rhs);
+        else stepper = detail::make_cvode_stepper(opt, model, *data, rhs.mode, stats.rhs_evaluations, x.size());
+      }
+      stepper->initialize(x, t, std::clamp(dt_hint, opt.min_step_s, opt.max_step_s));
     }
     restart = false;
   }
 
-  bool advance_dopri(double t_end) {
+  const char* method_name() const {
+    switch (opt.method) {
+      case IntegrationMethod::Dopri5: return "dopri5";
+      case IntegrationMethod::Cvode: return "cvode";
+      case IntegrationMethod::FixedRk4: return "fixed_rk4";
+    }
+    return "?";
+  }
+
+  bool advance_adaptive(double t_end) {
     auto state_at = [&](double ts) -> const State& {  // dense output inside the last step
-      dopri->calc_state(ts, tmp);
+      stepper->state_at(ts, tmp);
       return tmp;
     };
     while (t < t_end - 1e-15) {
@@ -227,7 +258,7 @@ struct Simulator::Impl {
       if (pending) {
         if (pending_t > t_end) {  // still beyond: interpolate to the end time
           samples_until(t_end, state_at);
-          dopri->calc_state(t_end, tmp);
+          stepper->state_at(t_end, tmp);
           x = tmp;
           t = t_end;
           return true;
@@ -245,40 +276,42 @@ struct Simulator::Impl {
       }
       // The integrator may already be past t_end (a previous advance_to ended inside a step).
       if (t_int >= t_end - 1e-15) {
-        dopri->calc_state(t_end, tmp);
+        stepper->state_at(t_end, tmp);
         samples_until(t_end, state_at);
         x = tmp;
         t = t_end;
         return true;
       }
       const double t0 = t_int;
-      std::pair<double, double> span;
+      double t1 = t0;
       const long rhs0 = stats.rhs_evaluations;
       try {
-        span = dopri->do_step(std::ref(rhs));
+        stepper->set_stop_time(next_breakpoint(t0));
+        t1 = stepper->step();
       } catch (const ConfigError&) {
         throw;  // API misuse stays an error
       } catch (const std::exception& e) {
-        fail(t0, x_int, fmt::format("dopri5 failed: {}", e.what()));
+        fail(t0, x_int, fmt::format("{} failed: {}", method_name(), e.what()));
         return false;
       }
       ++stats.steps;
-      stats.rejected_steps += std::max(0L, (stats.rhs_evaluations - rhs0) / 6 - 1);
-      const double t1 = span.second;
-      dt_hint = dopri->current_time_step();
-      if (!finite(dopri->current_state())) {
+      if (opt.method == IntegrationMethod::Dopri5)
+        stats.rejected_steps += std::max(0L, (stats.rhs_evaluations - rhs0) / 6 - 1);
+      dt_hint = stepper->suggested_step();
+      if (!finite(stepper->current_state())) {
         fail(t0, x_int, fmt::format("non-finite state after t = {:.6g} s", t0));
         return false;
       }
       if (t1 - t0 < opt.min_step_s && t1 < t_end) {
         fail(t0, x_int, fmt::format("step size collapsed to {:.3g} s (< integrator.min_step_s = {:.3g} s): the model is "
-                                    "too stiff for dopri5 here (very small inertias or regularisation speeds?)",
-                                    t1 - t0, opt.min_step_s));
+                                    "too stiff for {} here (very small inertias or regularisation speeds?)",
+                                    t1 - t0, opt.min_step_s, method_name()));
         return false;
       }
       if (!guards(t0, x_int)) return false;
-      const double t_stop = std::min(t1, next_breakpoint(t0));
-      const bool cut_bp = t_stop < t1;
+      const double bp = next_breakpoint(t0);
+      const double t_stop = std::min(t1, bp);
+      const bool cut_bp = bp <= t1;  // a stepper stopping exactly at the breakpoint (cvode) also cuts
       const State& y_stop = state_at(t_stop);
       x_stop = y_stop;
       events_at(t_stop, x_stop, g_new);
@@ -289,14 +322,14 @@ struct Simulator::Impl {
       samples_until(std::min(t_cut, t_end), state_at);
       if (k < 0 && !cut_bp) {
         // A plain accepted step.
-        x_int = dopri->current_state();
+        x_int = stepper->current_state();
         t_int = t1;
         g_prev.swap(g_new);
         model.after_step(t_int, x_int, mode, *data);
         model.monitor(t_int, x_int, mode, *data, verdict);
         report_progress(std::min(t_int, t_end));
         if (t1 >= t_end) {
-          dopri->calc_state(t_end, tmp);
+          stepper->state_at(t_end, tmp);
           x = tmp;
           t = t_end;
           return true;
@@ -309,7 +342,7 @@ struct Simulator::Impl {
         pending = true;
         pending_k = k;
         pending_t = t_cut;
-        dopri->calc_state(t_end, tmp);
+        stepper->state_at(t_end, tmp);
         x = tmp;
         t = t_end;
         return true;
@@ -441,7 +474,7 @@ bool Simulator::advance_to(double t_end) {
   if (s.failed) return false;
   if (!std::isfinite(t_end) || t_end < s.t - 1e-12)
     throw ConfigError({}, "t_end", fmt::format("advance_to({}) from t = {}: expected a finite time >= the current one", t_end, s.t));
-  return s.opt.method == IntegrationMethod::Dopri5 ? s.advance_dopri(t_end) : s.advance_rk4(t_end);
+  return s.opt.method == IntegrationMethod::FixedRk4 ? s.advance_rk4(t_end) : s.advance_adaptive(t_end);
 }
 
 void Simulator::set_sampling(double interval_s, SampleObserver observer) {

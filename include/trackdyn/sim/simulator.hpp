@@ -22,7 +22,7 @@
 
 namespace trackdyn::sim {
 
-enum class IntegrationMethod { Dopri5, FixedRk4 };
+enum class IntegrationMethod { Dopri5, Cvode, FixedRk4 };
 
 struct IntegratorOptions {
   IntegrationMethod method = IntegrationMethod::Dopri5;
@@ -37,13 +37,15 @@ struct IntegratorOptions {
 
   template <class V>
   void visit(V& v) {
-    v.choice("method", method, {{"dopri5", IntegrationMethod::Dopri5}, {"fixed_rk4", IntegrationMethod::FixedRk4}},
-             {.doc = "dopri5: adaptive Dormand-Prince 5(4) with dense output; fixed_rk4: classical RK4, fixed step"});
-    v.field("relative_tolerance", relative_tolerance, {.doc = "dopri5 relative error per step", .min = 1e-14, .max = 0.1});
-    v.field("absolute_tolerance", absolute_tolerance, {.doc = "dopri5 absolute error per step (state units)", .min = 1e-16, .max = 1.0});
-    v.field("max_step_s", max_step_s, {.unit = "s", .doc = "largest step dopri5 may take", .min = 1e-6, .max = 10.0});
+    v.choice("method", method,
+             {{"dopri5", IntegrationMethod::Dopri5}, {"cvode", IntegrationMethod::Cvode}, {"fixed_rk4", IntegrationMethod::FixedRk4}},
+             {.doc = "dopri5: adaptive Dormand-Prince 5(4) with dense output; cvode: SUNDIALS CVODE BDF (implicit, for "
+                     "stiff runs: low sliding speeds, small regularisation speeds); fixed_rk4: classical RK4, fixed step"});
+    v.field("relative_tolerance", relative_tolerance, {.doc = "relative error per step (dopri5, cvode)", .min = 1e-14, .max = 0.1});
+    v.field("absolute_tolerance", absolute_tolerance, {.doc = "absolute error per step, state units (dopri5, cvode)", .min = 1e-16, .max = 1.0});
+    v.field("max_step_s", max_step_s, {.unit = "s", .doc = "largest step dopri5 or cvode may take", .min = 1e-6, .max = 10.0});
     v.field("fixed_step_s", fixed_step_s, {.unit = "s", .doc = "step of fixed_rk4", .min = 1e-6, .max = 1.0});
-    v.field("min_step_s", min_step_s, {.unit = "s", .doc = "dopri5 step below which the run fails (step collapse)",
+    v.field("min_step_s", min_step_s, {.unit = "s", .doc = "adaptive step below which the run fails (step collapse)",
                                        .min = 1e-15, .max = 1e-3});
     v.field("max_steps", max_steps, {.doc = "most integrator steps (accepted + rejected) of one run", .min = 1.0, .max = 1e9});
     v.field("max_wall_time_s", max_wall_time_s,
