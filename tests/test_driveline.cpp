@@ -2,6 +2,8 @@
 // (seed 000 Appendix A), events and YAML configuration. docs/driveline.md.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -45,6 +47,12 @@ void expect_config_error(F&& f, const std::string& field, const std::string& wor
     EXPECT_EQ(e.field(), field) << e.what();
     EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
   }
+}
+
+const CletracParams& cletrac_of(const DriveConfig& c) {
+  const auto* p = c.as<CletracParams>();
+  if (!p) throw std::runtime_error("not a cletrac drive: " + c.type.token);
+  return *p;
 }
 
 DriveConfig config_from(const std::string& text) {
@@ -633,15 +641,15 @@ TEST(DrivelinePrescribed, TorquesDriveTheWheelInertia) {
 TEST(DrivelineConfig, BundledExamplesLoadAndBuild) {
   const std::string dir = std::string(TRACKDYN_EXAMPLES_DIR) + "/drives/";
   const auto go = load_drive(dir + "cletrac_gerbert_olsson.yaml");
-  ASSERT_EQ(go.type, DriveType::Cletrac);
-  ASSERT_TRUE(go.cletrac.has_value());
-  EXPECT_EQ(go.cletrac->carrier_inertia_kgm2, 70.0);
-  EXPECT_EQ(go.cletrac->brake_inertia_kgm2, 0.7);
-  EXPECT_EQ(go.cletrac->planetary_ratio, 0.2);
-  EXPECT_EQ(go.cletrac->engine_side_ratio, 2.5);
-  EXPECT_EQ(go.cletrac->track_side_ratio, 3.2);
-  EXPECT_EQ(go.cletrac->drive_wheel_radius_m.value(), 0.275);
-  EXPECT_EQ(go.cletrac->turn, TurnSide::Left);
+  ASSERT_EQ(go.type.token, "cletrac");
+  ASSERT_NE(go.as<CletracParams>(), nullptr);
+  EXPECT_EQ(cletrac_of(go).carrier_inertia_kgm2, 70.0);
+  EXPECT_EQ(cletrac_of(go).brake_inertia_kgm2, 0.7);
+  EXPECT_EQ(cletrac_of(go).planetary_ratio, 0.2);
+  EXPECT_EQ(cletrac_of(go).engine_side_ratio, 2.5);
+  EXPECT_EQ(cletrac_of(go).track_side_ratio, 3.2);
+  EXPECT_EQ(cletrac_of(go).drive_wheel_radius_m.value(), 0.275);
+  EXPECT_EQ(cletrac_of(go).turn, TurnSide::Left);
   const auto m = make_drive(go);
   EXPECT_EQ(m->name(), "cletrac");
   EXPECT_EQ(m->state_size(), 2u);
@@ -675,8 +683,8 @@ cletrac:
   brake_torque_Nm: {type: step, t0_s: 0.5, before: 0, after: 300}
 )";
   const auto c = config_from(good);
-  EXPECT_EQ(c.cletrac->turn, TurnSide::Left);
-  EXPECT_EQ(c.cletrac->brake_factor, 1.0);
+  EXPECT_EQ(cletrac_of(c).turn, TurnSide::Left);
+  EXPECT_EQ(cletrac_of(c).brake_factor, 1.0);
   expect_config_error([&] { make_drive(c); }, "cletrac.drive_wheel_radius_m", "missing");
   EXPECT_EQ(make_drive(c, 0.275)->drive_wheel_radius_m(), 0.275);
 
@@ -694,8 +702,9 @@ cletrac:
                       "missing required");
   expect_config_error([&] { config_from(edit("before: 0", "before: -10")); }, "cletrac.brake_torque_Nm", ">= 0");
   expect_config_error([&] { config_from(edit("turn: left", "turn: up")); }, "cletrac.turn", "expected one of");
-  expect_config_error([&] { config_from(edit("type: cletrac", "type: prescribed_speeds")); }, "prescribed_speeds",
-                      "missing");
+  // the other drive's group is reported first; with it removed, the chosen one is missing
+  expect_config_error([&] { config_from(edit("type: cletrac", "type: prescribed_speeds")); }, "cletrac", "not used");
+  expect_config_error([&] { config_from("type: prescribed_torques\n"); }, "prescribed_torques", "missing");
   expect_config_error([&] { config_from(edit("  engine_torque_Nm: {type: constant, value: 100}\n", "")); },
                       "cletrac.engine_torque_Nm.type", "missing required");
   expect_config_error([&] { config_from(edit("planetary_ratio: 0.2", "planetary_ratio: 0.2\n  brake_fact: 1.3")); }, "cletrac.brake_fact", "unknown");
@@ -711,8 +720,8 @@ cletrac:
 TEST(DrivelineConfig, OverridesAndSchemaTable) {
   const std::string path = std::string(TRACKDYN_EXAMPLES_DIR) + "/drives/cletrac_gerbert_olsson.yaml";
   const auto c = load_drive(path, {"cletrac.brake_factor=1.5", "cletrac.turn=right"});
-  EXPECT_EQ(c.cletrac->brake_factor, 1.5);
-  EXPECT_EQ(c.cletrac->turn, TurnSide::Right);
+  EXPECT_EQ(cletrac_of(c).brake_factor, 1.5);
+  EXPECT_EQ(cletrac_of(c).turn, TurnSide::Right);
   try {
     load_drive(path, {"cletrac.planetary_ratio=1.2"});
     ADD_FAILURE() << "no error";

@@ -6,7 +6,7 @@
 
 #include "trackdyn/contact/bristle.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
-#include "trackdyn/io/param_block.hpp"
+#include "trackdyn/io/param_block_impl.hpp"
 #include "trackdyn/io/yaml.hpp"
 
 namespace trackdyn::analysis {

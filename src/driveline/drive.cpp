@@ -1,23 +1,15 @@
 #include "trackdyn/driveline/drive.hpp"
 
 #include "trackdyn/core/error.hpp"
+#include "trackdyn/io/param_block_impl.hpp"
 #include "trackdyn/io/yaml.hpp"
 
 namespace trackdyn::driveline {
 
 namespace {
-const char* group_of(DriveType t) {
-  switch (t) {
-    case DriveType::PrescribedSpeeds: return "prescribed_speeds";
-    case DriveType::PrescribedTorques: return "prescribed_torques";
-    case DriveType::Cletrac: return "cletrac";
-  }
-  return "?";
-}
-
 // Re-throws a ConfigError of a group's own validation with the group's name in the path.
 template <class F>
-auto within(const char* group, F&& build) {
+auto within(std::string_view group, F&& build) {
   try {
     return build();
   } catch (const ConfigError& e) {
@@ -25,36 +17,42 @@ auto within(const char* group, F&& build) {
                       e.problem());
   }
 }
+
+template <class P, class D>
+DriveEntry entry(std::string_view name, std::string_view doc) {
+  return {name, doc, [] { return io::make_block<P>(); },
+          [](const schema::ParamBlock& p, std::optional<double> r) -> std::unique_ptr<DriveModel> {
+            return std::make_unique<D>(io::block_value<P>(p), r);
+          }};
+}
 }  // namespace
 
-void DriveConfig::check(const schema::Context& ctx) const {
-  const bool given[] = {prescribed_speeds.has_value(), prescribed_torques.has_value(), cletrac.has_value()};
-  const DriveType types[] = {DriveType::PrescribedSpeeds, DriveType::PrescribedTorques, DriveType::Cletrac};
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (types[i] == type && !given[i])
-      ctx.fail(group_of(types[i]), std::string("missing: type '") + group_of(type) + "' needs this group");
-    if (types[i] != type && given[i])
-      ctx.fail(group_of(types[i]), std::string("not used with type '") + group_of(type) + "' (remove it or change type)");
-  }
+// The registry of drives: one line each.
+const std::vector<DriveEntry>& drives() {
+  static const std::vector<DriveEntry> list = {
+      entry<PrescribedSpeedsParams, PrescribedSpeedsDrive>("prescribed_speeds", "belt speeds prescribed as functions of time"),
+      entry<PrescribedTorquesParams, PrescribedTorquesDrive>("prescribed_torques",
+                                                             "drive-wheel torques prescribed as functions of time"),
+      entry<CletracParams, CletracDrive>("cletrac", "Cletrac controlled differential with steering brakes (Gerbert & Olsson)"),
+  };
+  return list;
+}
+
+std::span<const schema::PolyOption> drive_options() {
+  static const std::vector<schema::PolyOption> options = [] {
+    std::vector<schema::PolyOption> o;
+    for (const auto& e : drives()) o.push_back({e.name, e.doc, e.make_params});
+    return o;
+  }();
+  return options;
 }
 
 std::unique_ptr<DriveModel> make_drive(const DriveConfig& config, std::optional<double> vehicle_radius_m) {
   schema::validate(config);
-  switch (config.type) {
-    case DriveType::PrescribedSpeeds:
-      return within("prescribed_speeds", [&]() -> std::unique_ptr<DriveModel> {
-        return std::make_unique<PrescribedSpeedsDrive>(*config.prescribed_speeds, vehicle_radius_m);
-      });
-    case DriveType::PrescribedTorques:
-      return within("prescribed_torques", [&]() -> std::unique_ptr<DriveModel> {
-        return std::make_unique<PrescribedTorquesDrive>(*config.prescribed_torques, vehicle_radius_m);
-      });
-    case DriveType::Cletrac:
-      return within("cletrac", [&]() -> std::unique_ptr<DriveModel> {
-        return std::make_unique<CletracDrive>(*config.cletrac, vehicle_radius_m);
-      });
-  }
-  throw ConfigError({}, "type", "unknown drive type");
+  for (const auto& e : drives())
+    if (e.name == config.type.token)
+      return within(e.name, [&] { return e.build(*config.type.params, vehicle_radius_m); });
+  throw ConfigError({}, "type", "unknown drive type '" + config.type.token + "'");
 }
 
 DriveConfig load_drive(const std::string& path, const std::vector<std::string>& overrides) {

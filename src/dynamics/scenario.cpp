@@ -64,11 +64,11 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
 
   driveline::DriveConfig drive = s.drive;
   if (s.stationary_calibration) {
-    if (drive.type != driveline::DriveType::Cletrac || !drive.cletrac)
-      throw ConfigError(scenario_file, "stationary_calibration", "needs drive.type: cletrac");
-    const driveline::CletracDrive probe(*drive.cletrac, r.model.track.drive_wheel_radius_m);
+    auto* cletrac = drive.as<driveline::CletracParams>();
+    if (!cletrac) throw ConfigError(scenario_file, "stationary_calibration", "needs drive.type: cletrac");
+    const driveline::CletracDrive probe(*cletrac, r.model.track.drive_wheel_radius_m);
     const double U = probe.locked_speed_ratio();
-    const bool left_inner = drive.cletrac->turn == driveline::TurnSide::Left;
+    const bool left_inner = cletrac->turn == driveline::TurnSide::Left;
     const double speed = s.stationary_calibration->speed_mps;
     // The scenario's spin-out criterion also bounds the side-slip of an ordinary circle.
     // A contact model with states (bristles, shear cells) is calibrated on the track module of the same
@@ -85,8 +85,8 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
                        {"iterations", static_cast<double>(circle.iterations)}};
     } else {
       const auto st = probe.stationary_torques(circle.force_inner_N, circle.force_outer_N);
-      drive.cletrac->engine_torque_Nm = driveline::Schedule::constant(st.engine_torque_Nm);
-      drive.cletrac->brake_torque_Nm = driveline::Schedule::constant(st.brake_torque_Nm);
+      cletrac->engine_torque_Nm = driveline::Schedule::constant(st.engine_torque_Nm);
+      cletrac->brake_torque_Nm = driveline::Schedule::constant(st.brake_torque_Nm);
       r.calibration = {{"speed_mps", circle.speed_mps},
                        {"speed_ratio", U},
                        {"belt_speed_inner_mps", circle.belt_inner_mps},
@@ -101,7 +101,7 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
                        {"wheel_torque_outer_Nm", st.outer_wheel_torque_Nm},
                        {"stationary_brake_torque_Nm", st.brake_torque_Nm},
                        {"engine_torque_Nm", st.engine_torque_Nm},
-                       {"brake_torque_applied_Nm", drive.cletrac->brake_factor * st.brake_torque_Nm},
+                       {"brake_torque_applied_Nm", cletrac->brake_factor * st.brake_torque_Nm},
                        {"largest_eigenvalue_real_per_s", circle.largest_eigenvalue_real_per_s},
                        {"iterations", static_cast<double>(circle.iterations)}};
       r.calibration_status = to_string(circle.status);

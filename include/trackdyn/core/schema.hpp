@@ -179,15 +179,29 @@ class ArchiveBase {
       for (const auto& o : options)
         if (o.name == p.token) chosen = &o;
       if (!chosen) return;  // enum_field has reported the bad token
+      // Another option's group beside the chosen one is a mistake worth its own message.
+      for (const auto& o : options)
+        if (o.name != chosen->name && self().has_group(o.name, false))
+          throw ConfigError({}, self().path().at(o.name),
+                            "not used with " + std::string(selector) + " '" + p.token + "' (remove it or change " +
+                                std::string(selector) + ")");
       if (!p.params || p.params_token != p.token) {
         p.params = chosen->make_params();
         p.params_token = p.token;
       }
-      self().enter(chosen->name, chosen->doc, true);
-      p.params->accept(self());
-      self().fields_done();
-      self().poly_check(*p.params);
-      self().leave();
+      const bool given = self().has_group(chosen->name, true);
+      const std::string where = self().path().at(chosen->name);
+      try {
+        self().enter(chosen->name, chosen->doc, true);
+        p.params->accept(self());
+        self().fields_done();
+        self().poly_check(*p.params);
+        self().leave();
+      } catch (const ConfigError& e) {
+        if (given) throw;
+        throw ConfigError(e.file(), where,
+                          "missing: " + std::string(selector) + " '" + p.token + "' needs this group (" + e.problem() + ")");
+      }
     }
   }
 

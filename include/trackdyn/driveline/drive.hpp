@@ -5,9 +5,11 @@
 //   type: cletrac
 //   cletrac: { carrier_inertia_kgm2: 70, ..., engine_torque_Nm: {type: constant, value: 300}, ... }
 //
-// Exactly the group named by `type` must be given.
+// The group named by `type` holds that drive's parameters; another drive's group is an error.
+#include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,30 +18,40 @@
 #include "trackdyn/driveline/drive_model.hpp"
 #include "trackdyn/driveline/prescribed.hpp"
 #include "trackdyn/driveline/schedule.hpp"
+#include "trackdyn/io/param_block.hpp"
 
 namespace trackdyn::driveline {
 
-enum class DriveType { PrescribedSpeeds, PrescribedTorques, Cletrac };
+// A registered drive: its token, what it is, its parameter struct and how to build it. Adding a drive
+// is one file (the DriveModel with its schema'd parameters) plus one line in drives() (drive.cpp).
+struct DriveEntry {
+  std::string_view name, doc;
+  std::function<std::unique_ptr<schema::ParamBlock>()> make_params;
+  std::function<std::unique_ptr<DriveModel>(const schema::ParamBlock& params, std::optional<double> vehicle_radius_m)>
+      build;
+};
+const std::vector<DriveEntry>& drives();
+std::span<const schema::PolyOption> drive_options();
 
 struct DriveConfig {
-  DriveType type = DriveType::PrescribedSpeeds;
-  std::optional<PrescribedSpeedsParams> prescribed_speeds;
-  std::optional<PrescribedTorquesParams> prescribed_torques;
-  std::optional<CletracParams> cletrac;
+  schema::Poly type{"prescribed_speeds"};
 
   template <class V>
   void visit(V& v) {
-    v.choice("type", type,
-             {{"prescribed_speeds", DriveType::PrescribedSpeeds},
-              {"prescribed_torques", DriveType::PrescribedTorques},
-              {"cletrac", DriveType::Cletrac}},
-             {.doc = "drive model; the group of the same name holds its parameters", .required = true});
-    v.optional_group("prescribed_speeds", prescribed_speeds, "belt speeds prescribed as functions of time");
-    v.optional_group("prescribed_torques", prescribed_torques, "drive-wheel torques prescribed as functions of time");
-    v.optional_group("cletrac", cletrac, "Cletrac controlled differential with steering brakes (Gerbert & Olsson)");
+    v.poly("type", type, drive_options(),
+           {.doc = "drive model; the group of the same name holds its parameters", .required = true});
   }
-  // The group named by `type` is present, no other group is.
-  void check(const schema::Context& ctx) const;
+  // The chosen drive's parameters if they are of type P, else nullptr.
+  template <class P>
+  const P* as() const {
+    const auto* b = dynamic_cast<const io::Block<P>*>(type.params.get());
+    return b ? &b->value : nullptr;
+  }
+  template <class P>
+  P* as() {
+    auto* b = dynamic_cast<io::Block<P>*>(type.params.get());
+    return b ? &b->value : nullptr;
+  }
 };
 
 // Validates `config` (ConfigError with dotted paths) and builds the drive. `vehicle_radius_m` (the

@@ -1,12 +1,12 @@
 #pragma once
 // schema::ParamBlock for any schema'd struct T: lets a registry hold parameter structs of different
 // types behind one handle while every archive (YAML, validation, --set, docs, JSON) still walks T's
-// own visit().
+// own visit(). The YAML and JSON members are defined in param_block_impl.hpp, which only the .cpp files
+// that make blocks include (so yaml-cpp and nlohmann stay out of this header).
 #include <memory>
 
+#include "trackdyn/core/error.hpp"
 #include "trackdyn/core/schema.hpp"
-#include "trackdyn/io/json.hpp"
-#include "trackdyn/io/yaml.hpp"
 
 namespace trackdyn::io {
 
@@ -20,17 +20,12 @@ class Block final : public schema::ParamBlock {
   void accept(schema::Validator& a) override { value.visit(a); }
   void accept(schema::Setter& a) override { value.visit(a); }
   void accept(schema::Describer& a) override { value.visit(a); }
-  void accept(YamlReader& a) override { value.visit(a); }
-  void accept(JsonWriter& a) override { value.visit(a); }
+  void accept(YamlReader& a) override;
+  void accept(JsonWriter& a) override;
   void check() const override {
     if constexpr (schema::HasCheck<T>) value.check(schema::Context({}));
   }
 };
-
-template <class T>
-std::unique_ptr<schema::ParamBlock> make_block() {
-  return std::make_unique<Block<T>>();
-}
 
 // The T inside a block made by make_block<T>() (ConfigError on a type mismatch: API misuse).
 template <class T>
