@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "trackdyn/analysis/registry.hpp"
 #include "trackdyn/driveline/prescribed.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/dynamics/simulation.hpp"
@@ -286,23 +287,28 @@ TEST(Stationary, CalibrationKeepsTheBundledFiguresAndReportsNoCircleAsAStatus) {
   // The bundled figures of docs/transient.md (4 m/s, U = 1.5, no transfer), found before by the
   // settle-and-adjust simulations: yaw rate 0.804 rad/s, R = 4.98 m, Mbs = 304.1 N m, Mm = 167.0 N m.
   auto run = prepare_run(kScenarios + "stationary_circle_4mps.yaml");
-  const auto& c = run.calibration;
-  EXPECT_TRUE(run.calibration_failure.empty());
-  EXPECT_EQ(c["status"], "stable");
-  EXPECT_NEAR(c["yaw_rate_radps"].get<double>(), 0.804, 5e-4);
-  EXPECT_NEAR(c["radius_m"].get<double>(), 4.98, 5e-3);
-  EXPECT_NEAR(c["stationary_brake_torque_Nm"].get<double>(), 304.1, 0.05);
-  EXPECT_NEAR(c["engine_torque_Nm"].get<double>(), 167.0, 0.05);
+  auto c = [&](const char* name) { return run.calibration_value(name); };
+  EXPECT_FALSE(run.calibration_failed());
+  EXPECT_EQ(run.calibration_status, "stable");
+  EXPECT_NEAR(c("yaw_rate_radps"), 0.804, 5e-4);
+  EXPECT_NEAR(c("radius_m"), 4.98, 5e-3);
+  EXPECT_NEAR(c("stationary_brake_torque_Nm"), 304.1, 0.05);
+  EXPECT_NEAR(c("engine_torque_Nm"), 167.0, 0.05);
   // the old method's values (settle tolerance 1e-7 m/s^2): the same to 1e-6 relative
-  EXPECT_NEAR(c["yaw_rate_radps"].get<double>() / 0.803954897884, 1.0, 1e-6);
-  EXPECT_NEAR(c["track_force_inner_N"].get<double>() / -8188.0880142, 1.0, 1e-6);
-  EXPECT_NEAR(c["track_force_outer_N"].get<double>() / 9506.97176425, 1.0, 1e-6);
+  EXPECT_NEAR(c("yaw_rate_radps") / 0.803954897884, 1.0, 1e-6);
+  EXPECT_NEAR(c("track_force_inner_N") / -8188.0880142, 1.0, 1e-6);
+  EXPECT_NEAR(c("track_force_outer_N") / 9506.97176425, 1.0, 1e-6);
   // 5.54 m/s was "no stationary circle" (exit 2) before; 6 m/s is beyond the friction limit: a status.
-  EXPECT_TRUE(prepare_run(kScenarios + "stationary_circle_4mps.yaml", {"stationary_calibration.speed_mps=5.54"})
-                  .calibration_failure.empty());
+  EXPECT_FALSE(prepare_run(kScenarios + "stationary_circle_4mps.yaml", {"stationary_calibration.speed_mps=5.54"})
+                   .calibration_failed());
   const auto beyond = prepare_run(kScenarios + "stationary_circle_4mps.yaml", {"stationary_calibration.speed_mps=6"});
-  EXPECT_EQ(beyond.calibration["status"], "beyond_friction_limit");
-  EXPECT_EQ(beyond.calibration_failure.rfind("beyond the friction limit", 0), 0u);
+  EXPECT_TRUE(beyond.calibration_failed());
+  EXPECT_EQ(beyond.calibration_status, "beyond_friction_limit");
+  EXPECT_EQ(beyond.calibration_reason.rfind("beyond the friction limit", 0), 0u);
+  const auto scen = analysis::prepare_scenario(kScenarios + "brake_turn_kb1.3.yaml", {"stationary_calibration.speed_mps=6"});
+  EXPECT_EQ(scen.impossible_status, "beyond_friction_limit");
+  EXPECT_NE(scen.impossible_reason.find("beyond the friction limit"), std::string::npos);
+  EXPECT_TRUE(analysis::prepare_scenario(kScenarios + "brake_turn_kb1.3.yaml").impossible_status.empty());
   const auto fwd = prepare_run(kScenarios + "stationary_circle_4mps.yaml", {"vehicle.cog.x_m=0.2", "terrain.friction_coefficient=0.6"});
-  EXPECT_TRUE(fwd.calibration_failure.empty()) << fwd.calibration_failure;
+  EXPECT_EQ(fwd.calibration_status, "stable") << fwd.calibration_reason;
 }
