@@ -56,7 +56,7 @@ BENCHMARK(BM_HullEvaluation);
 
 // The stationary circle (4 m/s, U = 1.5, Gerbert & Olsson vehicle, no load transfer) solved directly:
 // continuation from 0.5 m/s plus Newton (issue 6 item 7; the settle-and-adjust simulations it
-// replaced took 2.5 ms on the same machine).
+// replaced took 1.6-2.5 ms CPU on the same shared machine, against 0.09 ms).
 static void BM_StationaryCircle(benchmark::State& state) {
   const auto v = load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml");
   const auto t = load_terrain(TRACKDYN_EXAMPLES_DIR "/terrain/gerbert_olsson_1982.yaml");
