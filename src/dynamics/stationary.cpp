@@ -356,7 +356,7 @@ StationaryCircleResult solve_stationary_circle(const PlanarVehicle& model, doubl
     }
     // The highest speed: the vertex of the parabola through the last three points (V(W) near its
     // maximum), else the last point.
-    Point top = *prev;
+    Point top = prev ? *prev : *cur;  // with a drift: the last point before it
     if (fold && prev2) {
       const double w0 = prev2->W, w1 = prev->W, w2 = cur->W, s0 = prev2->speed, s1 = prev->speed, s2 = cur->speed;
       const double d01 = (s1 - s0) / (w1 - w0), d12 = (s2 - s1) / (w2 - w1), c = (d12 - d01) / (w2 - w0);
@@ -367,8 +367,8 @@ StationaryCircleResult solve_stationary_circle(const PlanarVehicle& model, doubl
         out.iterations += its;
         out.evaluations = p.evaluations;
       }
-    } else if (!fold) {
-      top = cur->speed > prev.value_or(*cur).speed ? *cur : *prev;
+    } else if (!fold && !drift && cur->speed > top.speed) {
+      top = *cur;
     }
     out.max_speed_mps = top.speed;
     out.max_speed_lateral_acceleration_mps2 = top.speed * std::abs(top.y(2));
