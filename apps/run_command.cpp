@@ -147,23 +147,26 @@ struct SummaryAccumulator {
 
 int run_scenario(const RunOptions& o) {
   const auto prep = analysis::prepare_scenario(o.scenario, o.sets);  // all validation before any output
-  if (!prep.impossible_status.empty()) {
-    // A physical status, not bad input (e.g. no stationary circle): the summary says why; nothing runs.
-    if (!o.out_dir.empty()) {
-      nlohmann::json j = nlohmann::json::parse(prep.inputs_json);
-      j["command"] = "trackdyn run";
-      j["scenario_file"] = o.scenario;
-      j["status"] = prep.impossible_status;
-      j["message"] = prep.impossible_reason;
-      OutputDir(o.out_dir).write("summary.json", j.dump(2) + "\n");
-    }
-    fmt::print("trackdyn run: {}\n  {}\n", prep.setup.name.empty() ? o.scenario : prep.setup.name, prep.impossible_reason);
-    return kImpossible;
-  }
   const sim::Model& model = *prep.model;
   const auto& outputs = model.output_variables();
   std::vector<bool> is_mode;
   for (const auto& v : outputs) is_mode.push_back(v.unit == "mode");
+  if (!prep.impossible.empty()) {
+    // A physical status, not bad input (e.g. no stationary circle for the calibration): the summary says
+    // why, and nothing is simulated.
+    nlohmann::json j = nlohmann::json::parse(prep.inputs_json);
+    j["command"] = "trackdyn run";
+    j["scenario_file"] = o.scenario;
+    j["status"] = "impossible";
+    j["message"] = prep.impossible;
+    if (!o.out_dir.empty()) OutputDir(o.out_dir).write("summary.json", j.dump(2) + "\n");
+    if (!o.quiet)
+      fmt::print("trackdyn run: {}\n  status: impossible: {}\n", prep.setup.name.empty() ? o.scenario : prep.setup.name,
+                 prep.impossible);
+    else
+      fmt::print(stderr, "trackdyn: {}\n", prep.impossible);
+    return kImpossible;
+  }
   std::unique_ptr<OutputDir> out;
   std::unique_ptr<CsvStream> csv;
   if (!o.out_dir.empty()) {
@@ -251,9 +254,10 @@ int run_scenario(const RunOptions& o) {
   }
   if (!o.quiet && out) fmt::print("  wrote {}/timeseries.csv, summary.json{}\n", o.out_dir, o.plot ? " and PNG plots" : "");
   if (res.status == sim::Status::IntegratorFailed) {
-    fmt::print(stderr, "trackdyn: integrator failed: {}\n", res.message);
+    if (o.quiet) fmt::print(stderr, "trackdyn: integrator failed: {}\n", res.message);
     return kInternal;
   }
+  if (res.status == sim::Status::Unstable && o.quiet) fmt::print(stderr, "trackdyn: unstable: {}\n", res.message);
   return res.status == sim::Status::Completed ? kOk : kImpossible;
 }
 }  // namespace
@@ -311,8 +315,8 @@ struct StudyOptions {
 int run_timestep_study(const StudyOptions& o) {
   const auto steps = parse_values(o.steps, "--steps");
   auto prep = dynamics::prepare_run(o.scenario, o.sets);
-  if (prep.calibration_failed()) {
-    fmt::print("stationary calibration: {}\n", prep.calibration_reason);
+  if (!prep.calibration_failure.empty()) {
+    fmt::print("stationary calibration: {}\n", prep.calibration_failure);
     return kImpossible;
   }
   std::unique_ptr<OutputDir> out;
@@ -365,11 +369,11 @@ int run_stationary(const std::string& scenario, const std::vector<std::string>& 
     fmt::print("  {:<30} {:>14.6g}\n", k, v);
     c[k] = v;
   }
-  fmt::print("  {:<30} {:>14}\n", "status", prep.calibration_status);
   c["status"] = prep.calibration_status;
-  if (!prep.calibration_reason.empty()) {
-    fmt::print("  {}\n", prep.calibration_reason);
-    c["reason"] = prep.calibration_reason;
+  fmt::print("  {:<30} {:>14}\n", "status", prep.calibration_status);
+  if (!prep.calibration_failure.empty()) {
+    c["reason"] = prep.calibration_failure;
+    fmt::print("  {}\n", prep.calibration_failure);
   }
   if (!out_dir.empty()) OutputDir(out_dir).write("stationary.json", nlohmann::json{{"scenario_file", scenario}, {"stationary", c}}.dump(2) + "\n");
   // No circle (beyond the friction limit, ...) or an unstable one: computed and reported, exit 3.

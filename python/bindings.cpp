@@ -75,12 +75,13 @@ py::dict steady_sweep(const std::string& vehicle_file, std::vector<double> steer
 // (modes as lists of names), units, events and status. The GIL is released while it runs.
 py::dict run_scenario(const std::string& scenario_file, std::vector<std::string> overrides, py::object output_interval_s) {
   auto prep = analysis::prepare_scenario(scenario_file, overrides);
-  if (!prep.impossible_status.empty()) {  // e.g. no stationary circle: a physical status, nothing simulated
+  if (!prep.impossible.empty()) {  // e.g. no stationary circle: a physical status, nothing simulated
     py::dict out;
+    out["model"] = prep.setup.model;
     out["series"] = py::dict();
     out["events"] = py::list();
-    out["status"] = prep.impossible_status;
-    out["message"] = prep.impossible_reason;
+    out["status"] = "impossible";
+    out["message"] = prep.impossible;
     out["inputs"] = json_to_py(nlohmann::json::parse(prep.inputs_json));
     return out;
   }

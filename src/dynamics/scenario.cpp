@@ -70,16 +70,15 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
     const double U = probe.locked_speed_ratio();
     const bool left_inner = drive.cletrac->turn == driveline::TurnSide::Left;
     const double speed = s.stationary_calibration->speed_mps;
-    // A stateful contact model (bristle friction) gives the Coulomb forces of the stateless track
-    // module in steady sliding, so the circle is solved with that on the same geometry.
-    PlanarVehicle steady_model = r.model;
-    if (steady_model.contact && steady_model.contact->state_size() > 0)
-      steady_model.contact = std::make_shared<const contact::TrackModuleContact>(steady_model.track);
     // The scenario's spin-out criterion also bounds the side-slip of an ordinary circle.
-    const auto circle = solve_stationary_circle(steady_model, speed, U, left_inner, s.stability.max_side_slip_deg);
-    r.calibration_status = to_string(circle.status);
-    r.calibration_reason = circle.reason;
+    // A contact model with states (bristles, shear cells) is calibrated on the track module of the same
+    // geometry: in steady sliding its forces are the Coulomb forces the module gives.
+    PlanarVehicle calib = r.model;
+    if (calib.contact->state_size() > 0) calib.contact = std::make_shared<const contact::TrackModuleContact>(calib.track);
+    const auto circle = solve_stationary_circle(calib, speed, U, left_inner, s.stability.max_side_slip_deg);
     if (!circle.found()) {
+      r.calibration_failure = circle.reason;
+      r.calibration_status = to_string(circle.status);
       r.calibration = {{"speed_mps", speed},
                        {"speed_ratio", U},
                        {"max_speed_mps", circle.max_speed_mps},
@@ -105,6 +104,8 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
                        {"brake_torque_applied_Nm", drive.cletrac->brake_factor * st.brake_torque_Nm},
                        {"largest_eigenvalue_real_per_s", circle.largest_eigenvalue_real_per_s},
                        {"iterations", static_cast<double>(circle.iterations)}};
+      r.calibration_status = to_string(circle.status);
+      if (circle.status == StationaryStatus::Unstable) r.calibration_failure = circle.reason;
     }
   }
   try {
@@ -149,19 +150,15 @@ analysis::PreparedScenario prepare_planar(const std::string& scenario_file, cons
     nlohmann::json c = nlohmann::json::object();
     for (const auto& [k, v] : r.calibration) c[k] = v;
     c["status"] = r.calibration_status;
-    if (!r.calibration_reason.empty()) c["reason"] = r.calibration_reason;
+    if (!r.calibration_failure.empty()) c["reason"] = r.calibration_failure;
     j["stationary_calibration"] = c;
-    if (r.calibration_failed()) {
-      p.impossible_status = r.calibration_status;
-      p.impossible_reason = "stationary calibration: " + r.calibration_reason;
-      p.report.push_back(p.impossible_reason);
-    } else {
-      p.report.push_back(fmt::format(
-          "stationary circle at {:.3f} m/s: yaw rate {:.4f} rad/s, radius {:.3f} m, Mbs = {:.2f} N m, Mm = {:.2f} N m{}",
-          r.calibration_value("speed_mps"), r.calibration_value("yaw_rate_radps"), r.calibration_value("radius_m"),
-          r.calibration_value("stationary_brake_torque_Nm"), r.calibration_value("engine_torque_Nm"),
-          r.calibration_reason.empty() ? "" : " (" + r.calibration_reason + ")"));
-    }
+  }
+  if (!r.calibration_failure.empty()) p.impossible = "stationary calibration: " + r.calibration_failure;
+  else if (!r.calibration.empty()) {
+    p.report.push_back(fmt::format(
+        "stationary circle at {:.3f} m/s: yaw rate {:.4f} rad/s, radius {:.3f} m, Mbs = {:.2f} N m, Mm = {:.2f} N m",
+        r.calibration_value("speed_mps"), r.calibration_value("yaw_rate_radps"), r.calibration_value("radius_m"),
+        r.calibration_value("stationary_brake_torque_Nm"), r.calibration_value("engine_torque_Nm")));
   }
   p.inputs_json = j.dump();
   using K = analysis::SummaryStat::Kind;

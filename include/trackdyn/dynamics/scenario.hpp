@@ -119,13 +119,10 @@ struct PreparedRun {
   // What stationary_calibration computed, as named values in SI units (empty otherwise).
   std::vector<std::pair<std::string, double>> calibration;
   double calibration_value(const std::string& name) const;  // ConfigError if absent
-  // stationary_calibration's outcome: to_string(StationaryStatus) and, unless stable, the reason. No
-  // circle (beyond the friction limit, ...) is a physical status, not bad input: the drive then keeps
-  // the file's torques and must not be run (calibration_failed()).
-  std::string calibration_status, calibration_reason;
-  bool calibration_failed() const {
-    return !calibration_status.empty() && calibration_status != "stable" && calibration_status != "unstable";
-  }
+  std::string calibration_status;  // "stable", "unstable", "beyond_friction_limit", ... (empty: no calibration)
+  // Non-empty when stationary_calibration found no stationary circle (a physical status, not bad input:
+  // see solve_stationary_circle): the reason. The drive then has the file's torques and must not be run.
+  std::string calibration_failure;
 };
 
 // The planar model's registry entry: loads the scenario (prepare_run) and builds a PlanarModel.
@@ -134,7 +131,7 @@ analysis::PreparedScenario prepare_planar(const std::string& scenario_file, cons
 // Loads, applies `key=value` overrides (scenario paths, e.g. drive.cletrac.brake_factor=1.4; or
 // vehicle.<path> / terrain.<path> for the referenced files), validates and builds. ConfigError names the
 // file and field. With stationary_calibration the torques come from solve_stationary_circle; when no
-// circle exists, calibration_status/_reason say why (no exception).
+// circle exists, `calibration_failure` says why (no exception).
 PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std::string>& overrides = {});
 
 }  // namespace trackdyn::dynamics
