@@ -2,12 +2,31 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "trackdyn/core/terrain.hpp"
 #include "trackdyn/io/yaml.hpp"
 
 namespace trackdyn {
 
 void Track::check(const schema::Context& ctx) const {
+  check_positions(ctx);
+  if (running_gear) {
+    // A shoe longer than the road-wheel spacing would bridge two wheels: the layout is inconsistent.
+    const double pitch = running_gear->shoe_pitch_m;
+    const std::vector<double> x = wheel_positions();
+    double spacing = contact_length_m;
+    for (std::size_t i = 1; i < x.size(); ++i) spacing = std::min(spacing, x[i] - x[i - 1]);
+    if (pitch > spacing + 1e-9)
+      ctx.fail("running_gear.shoe_pitch_m",
+               fmt::format("expected a shoe pitch no larger than the smallest road-wheel spacing {:g} m, got {:g}",
+                           spacing, pitch));
+    if (!(shoe_width_m > 0.0))
+      ctx.fail("shoe_width_m", "expected a shoe width > 0 m when running_gear is given (the contact patch width)");
+  }
+}
+
+void Track::check_positions(const schema::Context& ctx) const {
   const auto& p = road_wheels.positions_m;
   if (p.empty()) return;
   if (static_cast<int>(p.size()) != road_wheels.count)

@@ -35,6 +35,29 @@ struct RoadWheels {
   }
 };
 
+// Where the drive sprocket sits (the shear_cells contact model, docs/shear_cells.md).
+enum class SprocketPosition { Front, Rear };
+
+// Track running gear needed by the shear_cells contact model (docs/shear_cells.md); optional so that
+// vehicle files for the other models stay valid. Shoe width and the approach/departure angles are the
+// track's shoe_width_m and front_/rear_track_angle_deg.
+struct RunningGear {
+  SprocketPosition sprocket = SprocketPosition::Front;
+  double shoe_pitch_m = std::nan("");
+  double pretension_N = 0.0;
+
+  template <class V>
+  void visit(V& v) {
+    v.choice("sprocket", sprocket, {{"front", SprocketPosition::Front}, {"rear", SprocketPosition::Rear}},
+             {.doc = "drive sprocket at the front or the rear of the track", .required = true});
+    v.field("shoe_pitch_m", shoe_pitch_m,
+            {.unit = "m", .doc = "track shoe pitch (length of one shoe along the track); at most the road-wheel spacing",
+             .min = 0.0, .min_open = true, .required = true});
+    v.field("pretension_N", pretension_N,
+            {.unit = "N", .doc = "static track pretension (tension of the slack spans)", .min = 0.0, .max = 1e8});
+  }
+};
+
 struct Track {
   double contact_length_m = std::nan("");   // 2L
   double gauge_m = std::nan("");            // distance between track centre-lines, 2C
@@ -43,6 +66,7 @@ struct Track {
   double front_track_angle_deg = 0.0;  // alpha of the free track span at the front (wheel-lift term)
   double rear_track_angle_deg = 0.0;
   RoadWheels road_wheels;
+  std::optional<RunningGear> running_gear;
 
   template <class V>
   void visit(V& v) {
@@ -61,8 +85,10 @@ struct Track {
             {.unit = "deg", .doc = "angle between ground and the free track span at the rear", .min = 0.0, .max = 90.0,
              .max_open = true});
     v.group("road_wheels", road_wheels);
+    v.optional_group("running_gear", running_gear, "sprocket position, shoe pitch, pretension (contact: shear_cells)");
   }
   void check(const schema::Context& ctx) const;
+  void check_positions(const schema::Context& ctx) const;
   // Road-wheel x positions (m, + forward, rear to front), explicit or evenly spaced.
   std::vector<double> wheel_positions() const;
 };

@@ -1,0 +1,150 @@
+#pragma once
+// Transient shear-displacement contact model on a grid of track-shoe cells (rebuilt after the seed
+// "A new contact & slip model for tracked vehicle transient dynamics on hard ground", likely Özdemir,
+// Kılıç & Ünlüsoy 2016, from Janosi & Hanamoto 1961, Wong & Chiang 2001, Kitano & Jyozaki 1976 and
+// Dahl 1968). Equations, derivation, sign conventions and the choices made: docs/shear_cells.md.
+//
+// The contact patch of one track (length L, width b) is an Eulerian grid fixed to the hull: n_s shoes
+// along the track, each split into `cells_along` x `cells_across` cells. Track material moves through
+// the grid at c = -V_t (V_t = belt speed, + when driving forward: material enters at the front; when
+// reversing it enters at the rear). Each cell carries the shear state s = (s_x, s_y), |s| < 1, the
+// Janosi-Hanamoto utilisation 1 - exp(-|j|/K) in the direction of the shear displacement j. It obeys
+//     ds/dt + c ds/dx = (v_slide - |v_slide| s) / K          (upwind in x, s = 0 at the entering edge)
+// which for monotonic sliding is exactly dj/dt + c dj/dx = v_slide with tau = p mu (1 - e^{-|j|/K}),
+// stays bounded and smooth at zero belt speed, and becomes Coulomb friction for K -> 0.
+// Stress: tau = -p (mu_L s_x, mu_T s_y). Track axes as contact_model.hpp (x forward, y left, origin C).
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "trackdyn/contact/contact_model.hpp"
+#include "trackdyn/contact/track_module.hpp"
+#include "trackdyn/core/schema.hpp"
+#include "trackdyn/core/vehicle.hpp"
+
+namespace trackdyn::contact {
+
+enum class ShearFormulation {
+  Transport,  // states s per cell, transported along the patch (valid at any belt speed)
+  Classic,    // stateless: contact time t = distance from the entering edge / |V_t| (singular as V_t -> 0)
+};
+
+enum class PressureSpread {
+  Tributary,   // each wheel's load uniformly over the cells within +- half the spacing to its neighbours
+  UnderWheel,  // each wheel's load uniformly over the cells within +- half a shoe pitch of the wheel
+};
+
+// Parameters of the model (the scenario's `contact: {model: shear_cells, shear_cells: {...}}` group).
+struct ShearCellsParams {
+  double shear_modulus_m = 0.02;  // K
+  int cells_along = 1;            // per shoe, along the track
+  int cells_across = 2;           // per shoe, across the track
+  ShearFormulation formulation = ShearFormulation::Transport;
+  PressureSpread pressure_spread = PressureSpread::Tributary;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("shear_modulus_m", shear_modulus_m,
+            {.unit = "m", .doc = "shear deformation modulus K of tau = p mu (1 - exp(-j/K)); ASSUMED default, rubber pads "
+                                 "on firm ground are of the order of centimetres",
+             .min = 0.0, .max = 10.0, .min_open = true});
+    v.field("cells_along", cells_along, {.doc = "cells per shoe along the track", .min = 1, .max = 64});
+    v.field("cells_across", cells_across, {.doc = "cells per shoe across the track", .min = 1, .max = 64});
+    v.choice("formulation", formulation,
+             {{"transport", ShearFormulation::Transport}, {"classic", ShearFormulation::Classic}},
+             {.doc = "transport: shear states advected along the patch (valid at zero belt speed); classic: contact "
+                     "time = distance / belt speed (diverges as the belt speed goes to zero; for comparison only)"});
+    v.choice("pressure_spread", pressure_spread,
+             {{"tributary", PressureSpread::Tributary}, {"under_wheel", PressureSpread::UnderWheel}},
+             {.doc = "how a road wheel's load is spread over the cells: tributary (+- half the wheel spacing) or "
+                     "under_wheel (+- half a shoe pitch)"});
+  }
+};
+
+// Track layout the model needs besides the shared geometry (from Vehicle::track.running_gear).
+struct ShearCellsLayout {
+  double shoe_pitch_m = 0.0;
+  double shoe_width_m = 0.0;
+  double pretension_N = 0.0;
+  SprocketPosition sprocket = SprocketPosition::Front;
+};
+
+// One cell's state for plots (shear displacement and stress maps).
+struct CellDiagnostics {
+  double x_m = 0, y_m = 0;                   // cell centre in track axes
+  int wheel = -1;                            // road wheel whose load the cell carries (-1: none)
+  double pressure_Pa = 0;
+  double slide_vx_mps = 0, slide_vy_mps = 0;  // cell sliding velocity on the ground (track axes)
+  double utilisation_x = 0, utilisation_y = 0;  // s
+  double shear_x_m = 0, shear_y_m = 0;        // equivalent shear displacement j = -K ln(1 - |s|) s/|s|
+  double stress_x_Pa = 0, stress_y_Pa = 0;    // ground on track
+  double contact_time_s = 0;                  // classic formulation: distance / |V_t| (transport: 0)
+};
+
+class ShearCellsContact final : public ContactModel {
+ public:
+  // Throws ConfigError naming the field (of ShearCellsParams, ShearCellsLayout or TrackModuleParams).
+  ShearCellsContact(TrackModuleParams geometry, ShearCellsLayout layout, ShearCellsParams params);
+
+  std::string_view name() const override { return "shear_cells"; }
+  const TrackModuleParams& geometry() const override { return geom_; }
+  const VariableList& state_variables() const override { return states_; }
+  void initial_state(std::span<double> x) const override;
+  TrackForces evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
+                       std::span<double> dxdt, WheelForce* wheels = nullptr) const override;
+
+  // Grid
+  std::size_t shoes() const { return shoes_; }
+  std::size_t cells_x() const { return nx_; }
+  std::size_t cells_y() const { return ny_; }
+  std::size_t cell_count() const { return nx_ * ny_; }
+  double cell_length_m() const { return dx_; }
+  double cell_width_m() const { return dy_; }
+  const ShearCellsParams& params() const { return params_; }
+  const ShearCellsLayout& layout() const { return layout_; }
+
+  // Normal load per road wheel (size geometry().wheel_x_m.size()) with the track-tension change on the
+  // end wheels; returns the load status.
+  LoadStatus wheel_loads(const TrackLoad& load, std::span<double> loads_N) const;
+  // Front and rear free-span tensions for a longitudinal track force F (N): {front, rear}.
+  std::array<double, 2> span_tensions(double longitudinal_force_N) const;
+  // Per-cell diagnostics (out.size() == cell_count()), cell index = iy * cells_x() + ix, ix from the rear.
+  void cells(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
+             std::span<CellDiagnostics> out) const;
+  // The steady state of the discretised transport for constant kinematics (the fixed point the
+  // integrator approaches), written into x. At V_t = 0 a cell's steady state is its sliding direction
+  // (or, with no sliding, unchanged).
+  void steady_state(const TrackKinematics& k, std::span<double> x) const;
+  // Largest decay rate of the state equations at these kinematics, max(|v|/K + |V_t|/dx) (1/s): an
+  // explicit integrator needs steps below ~3.3 / rate (dopri5) for stability.
+  double stiffness_rate(const TrackKinematics& k) const;
+
+ private:
+  template <bool Classic, bool PerWheel>
+  TrackForces run(const TrackKinematics& k, const double* N, std::span<const double> x, std::span<double> dxdt,
+                  WheelForce* wheels) const;
+
+  TrackModuleParams geom_;
+  TrackModuleParams base_;  // geom_ without the wheel-lift angles (the tension model is this model's own)
+  ShearCellsLayout layout_;
+  ShearCellsParams params_;
+  std::size_t shoes_ = 0, nx_ = 0, ny_ = 0;
+  double dx_ = 0, dy_ = 0, area_ = 0;
+  std::vector<double> xc_, yc_;      // column / row centres
+  std::vector<int> column_wheel_;    // wheel index per column (-1 none)
+  std::vector<double> inv_wheel_area_;  // 1 / area carrying each wheel's load
+  VariableList states_;
+};
+
+// The contact factory of the registry: geometry shared with the hull, the vehicle's running gear and
+// shoe width, and this model's parameters. ConfigError names vehicle.track.* / shear_cells.* fields.
+std::shared_ptr<const ContactModel> make_shear_cells_contact(const TrackModuleParams& geometry, const Vehicle& vehicle,
+                                                             const ShearCellsParams& params);
+
+const char* to_string(ShearFormulation f);
+
+}  // namespace trackdyn::contact

@@ -1,0 +1,391 @@
+// Shear-displacement contact model on track-shoe cells. Equations: docs/shear_cells.md.
+#include "trackdyn/contact/shear_cells.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "trackdyn/core/error.hpp"
+
+namespace trackdyn::contact {
+
+namespace {
+
+constexpr double kPoleYawRate = 1e-12;       // as the track module
+constexpr double kMinBeltSpeed = 1e-12;      // m/s, classic formulation: floor of |V_t| in t = d / |V_t|
+constexpr double kMaxUtilisation = 1.0 - 1e-15;  // for j = -K ln(1 - |s|) in diagnostics
+constexpr std::size_t kMaxCells = 200000;
+
+// Janosi-Hanamoto utilisation 1 - exp(-r/K), r >= 0.
+inline double janosi(double r, double K) { return -std::expm1(-r / K); }
+
+}  // namespace
+
+const char* to_string(ShearFormulation f) {
+  switch (f) {
+    case ShearFormulation::Transport: return "transport";
+    case ShearFormulation::Classic: return "classic";
+  }
+  return "unknown";
+}
+
+ShearCellsContact::ShearCellsContact(TrackModuleParams geometry, ShearCellsLayout layout, ShearCellsParams params)
+    : geom_(std::move(geometry)), layout_(layout), params_(params) {
+  validate(geom_);
+  const double K = params_.shear_modulus_m;
+  if (!(K > 0.0) || !std::isfinite(K))
+    throw ConfigError({}, "shear_modulus_m", fmt::format("expected a shear deformation modulus K > 0 m, got {:g}", K));
+  if (params_.cells_along < 1 || params_.cells_along > 64)
+    throw ConfigError({}, "cells_along", fmt::format("expected 1 to 64 cells per shoe along, got {}", params_.cells_along));
+  if (params_.cells_across < 1 || params_.cells_across > 64)
+    throw ConfigError({}, "cells_across",
+                      fmt::format("expected 1 to 64 cells per shoe across, got {}", params_.cells_across));
+  if (params_.formulation != ShearFormulation::Transport && params_.formulation != ShearFormulation::Classic)
+    throw ConfigError({}, "formulation", "expected transport or classic");
+  if (params_.pressure_spread != PressureSpread::Tributary && params_.pressure_spread != PressureSpread::UnderWheel)
+    throw ConfigError({}, "pressure_spread", "expected tributary or under_wheel");
+  const double L = geom_.contact_length_m;
+  const std::vector<double>& xw = geom_.wheel_x_m;
+  const double pitch = layout_.shoe_pitch_m;
+  if (!(pitch > 0.0) || !std::isfinite(pitch))
+    throw ConfigError({}, "shoe_pitch_m", fmt::format("expected a shoe pitch > 0 m, got {:g}", pitch));
+  double spacing = L;
+  for (std::size_t i = 1; i < xw.size(); ++i) spacing = std::min(spacing, xw[i] - xw[i - 1]);
+  if (pitch > spacing + 1e-9)
+    throw ConfigError({}, "shoe_pitch_m",
+                      fmt::format("expected a shoe pitch no larger than the smallest road-wheel spacing {:g} m, got {:g}",
+                                  spacing, pitch));
+  if (!(layout_.shoe_width_m > 0.0) || !std::isfinite(layout_.shoe_width_m))
+    throw ConfigError({}, "shoe_width_m", fmt::format("expected a shoe width > 0 m, got {:g}", layout_.shoe_width_m));
+  if (!(layout_.pretension_N >= 0.0) || !std::isfinite(layout_.pretension_N))
+    throw ConfigError({}, "pretension_N", fmt::format("expected a pretension >= 0 N, got {:g}", layout_.pretension_N));
+  if (layout_.sprocket != SprocketPosition::Front && layout_.sprocket != SprocketPosition::Rear)
+    throw ConfigError({}, "sprocket", "expected front or rear");
+
+  // Grid: whole shoes over the contact length (the shoe length is fitted to it).
+  shoes_ = static_cast<std::size_t>(std::max(1.0, std::round(L / pitch)));
+  nx_ = shoes_ * static_cast<std::size_t>(params_.cells_along);
+  ny_ = static_cast<std::size_t>(params_.cells_across);
+  if (nx_ * ny_ > kMaxCells)
+    throw ConfigError({}, "cells_along", fmt::format("expected at most {} cells per track, got {}", kMaxCells, nx_ * ny_));
+  dx_ = L / static_cast<double>(nx_);
+  dy_ = layout_.shoe_width_m / static_cast<double>(ny_);
+  area_ = dx_ * dy_;
+  xc_.resize(nx_);
+  yc_.resize(ny_);
+  for (std::size_t i = 0; i < nx_; ++i) xc_[i] = -0.5 * L + (static_cast<double>(i) + 0.5) * dx_;
+  for (std::size_t i = 0; i < ny_; ++i) yc_[i] = -0.5 * layout_.shoe_width_m + (static_cast<double>(i) + 0.5) * dy_;
+
+  // Which wheel's load each column carries.
+  const std::size_t n = xw.size();
+  column_wheel_.assign(nx_, -1);
+  auto nearest = [&](double x) {
+    std::size_t best = 0;
+    for (std::size_t w = 1; w < n; ++w)
+      if (std::abs(xw[w] - x) < std::abs(xw[best] - x)) best = w;
+    return best;
+  };
+  for (std::size_t i = 0; i < nx_; ++i) {
+    const std::size_t w = nearest(xc_[i]);
+    if (params_.pressure_spread == PressureSpread::Tributary || std::abs(xc_[i] - xw[w]) <= 0.5 * pitch + 1e-12)
+      column_wheel_[i] = static_cast<int>(w);
+  }
+  std::vector<int> columns(n, 0);
+  for (int w : column_wheel_)
+    if (w >= 0) ++columns[static_cast<std::size_t>(w)];
+  for (std::size_t w = 0; w < n; ++w)
+    if (columns[w] == 0) {  // every wheel carries at least the column under it
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < nx_; ++i)
+        if (std::abs(xc_[i] - xw[w]) < std::abs(xc_[best] - xw[w])) best = i;
+      const int old = column_wheel_[best];
+      if (old >= 0 && columns[static_cast<std::size_t>(old)] == 1)
+        throw ConfigError({}, "shoe_pitch_m",
+                          fmt::format("road wheels {} and {} fall on the same cell: refine the grid (cells_along) or "
+                                      "check the wheel layout",
+                                      old, w));
+      if (old >= 0) --columns[static_cast<std::size_t>(old)];
+      column_wheel_[best] = static_cast<int>(w);
+      columns[w] = 1;
+    }
+  inv_wheel_area_.resize(n);
+  for (std::size_t w = 0; w < n; ++w) inv_wheel_area_[w] = 1.0 / (columns[w] * dx_ * layout_.shoe_width_m);
+
+  base_ = geom_;
+  base_.front_track_angle_rad = 0.0;
+  base_.rear_track_angle_rad = 0.0;
+
+  if (params_.formulation == ShearFormulation::Transport) {
+    states_.reserve(2 * nx_ * ny_);
+    for (std::size_t iy = 0; iy < ny_; ++iy)
+      for (std::size_t ix = 0; ix < nx_; ++ix) {
+        states_.push_back({fmt::format("cell_{}_{}_sx", ix, iy), "-",
+                           fmt::format("shear utilisation along x of cell ({}, {}) at x = {:.4f} m, y = {:.4f} m", ix, iy,
+                                       xc_[ix], yc_[iy])});
+        states_.push_back({fmt::format("cell_{}_{}_sy", ix, iy), "-",
+                           fmt::format("shear utilisation along y of cell ({}, {})", ix, iy)});
+      }
+  }
+}
+
+void ShearCellsContact::initial_state(std::span<double> x) const { std::fill(x.begin(), x.end(), 0.0); }
+
+std::array<double, 2> ShearCellsContact::span_tensions(double F) const {
+  // Track loop equilibrium of the ground run: T_rear = T_front + F. The slack span keeps the
+  // pretension (both sprocket layouts, see docs): driving (F > 0) tightens the rear span, braking the front.
+  const double T0 = layout_.pretension_N;
+  if (!std::isfinite(F)) return {T0, T0};
+  return {T0 + std::max(-F, 0.0), T0 + std::max(F, 0.0)};
+}
+
+LoadStatus ShearCellsContact::wheel_loads(const TrackLoad& load, std::span<double> N) const {
+  const std::size_t n = geom_.wheel_x_m.size();
+  if (N.size() != n) throw ConfigError({}, "loads_N", fmt::format("expected {} entries, got {}", n, N.size()));
+  LoadStatus status = distribute_normal_load(base_, {load.normal_load_N, load.load_centre_x_m, 0.0}, N.data());
+  const double G = load.normal_load_N;
+  if (!(G > 0.0) || status == LoadStatus::Clamped) return status;
+  const auto [Tf, Tr] = span_tensions(load.tension_force_N);
+  const double df = Tf * std::sin(geom_.front_track_angle_rad), dr = Tr * std::sin(geom_.rear_track_angle_rad);
+  if (df == 0.0 && dr == 0.0) return status;
+  // End wheels lose the vertical span-tension components; an affine correction over all wheels keeps
+  // the total and the centre (rigid hull on equal wheel springs).
+  const double* x = geom_.wheel_x_m.data();
+  double mean = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mean += x[i];
+  mean /= static_cast<double>(n);
+  double S = 0.0;
+  for (std::size_t i = 0; i < n; ++i) S += (x[i] - mean) * (x[i] - mean);
+  const double a = (df + dr) / static_cast<double>(n);
+  const double b = (df * (x[n - 1] - mean) + dr * (x[0] - mean)) / S;
+  N[0] -= dr;
+  N[n - 1] -= df;
+  bool negative = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    N[i] += a + b * (x[i] - mean);
+    if (N[i] < 0.0) negative = true;
+  }
+  if (negative) {  // an end wheel lifts off: clamp and keep the total (the centre moves slightly)
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += (N[i] = std::max(N[i], 0.0));
+    const double scale = sum > 0.0 ? G / sum : 0.0;
+    for (std::size_t i = 0; i < n; ++i) N[i] *= scale;
+    status = LoadStatus::Reshaped;
+  }
+  return status;
+}
+
+template <bool Classic, bool PerWheel>
+TrackForces ShearCellsContact::run(const TrackKinematics& k, const double* N, std::span<const double> s,
+                                   std::span<double> ds, WheelForce* wheels) const {
+  const double K = params_.shear_modulus_m, invK = 1.0 / K;
+  const double mu_l = geom_.mu_longitudinal, mu_t = geom_.mu_lateral;
+  const double vt = k.belt_speed_mps, w = k.yaw_rate_radps;
+  const double half = 0.5 * geom_.contact_length_m;
+  const double a = std::abs(vt) / dx_;       // transport rate |c| / dx
+  const bool forward = vt >= 0.0;            // material enters at the front (x = +L/2)
+  const double inv_vt = 1.0 / std::max(std::abs(vt), kMinBeltSpeed);
+  const std::size_t nw = geom_.wheel_x_m.size();
+  if constexpr (PerWheel)
+    for (std::size_t q = 0; q < nw; ++q) {
+      const double xq = geom_.wheel_x_m[q];
+      wheels[q] = WheelForce{xq, N[q], 0.0, 0.0, k.vx_mps - vt, k.vy_mps + w * xq};
+    }
+  double fx = 0.0, fy = 0.0, m = 0.0;
+  for (std::size_t ix = 0; ix < nx_; ++ix) {
+    const int wh = column_wheel_[ix];
+    const double p = wh >= 0 ? N[wh] * inv_wheel_area_[static_cast<std::size_t>(wh)] : 0.0;
+    const double x = xc_[ix];
+    const double vsy = k.vy_mps + w * x;
+    const double cx = mu_l * p * area_, cy = mu_t * p * area_;  // force per unit utilisation
+    double colx = 0.0, coly = 0.0, colm = 0.0;
+    for (std::size_t iy = 0; iy < ny_; ++iy) {
+      const double y = yc_[iy];
+      const double vsx = k.vx_mps - w * y - vt;
+      double ux, uy;  // utilisation, force = -(cx ux, cy uy)
+      if constexpr (Classic) {
+        const double d = forward ? half - x : x + half;  // distance from the entering edge
+        const double t = d * inv_vt;
+        const double v = std::sqrt(vsx * vsx + vsy * vsy);
+        const double g = v > 0.0 ? janosi(v * t, K) / v : 0.0;  // |j| = v t, direction of j = of v
+        ux = g * vsx;
+        uy = g * vsy;
+      } else {
+        const std::size_t c = iy * nx_ + ix;
+        ux = s[2 * c];
+        uy = s[2 * c + 1];
+        // Upwind neighbour (inflow value 0 at the entering edge).
+        double upx = 0.0, upy = 0.0;
+        if (forward) {
+          if (ix + 1 < nx_) upx = s[2 * (c + 1)], upy = s[2 * (c + 1) + 1];
+        } else if (ix > 0) {
+          upx = s[2 * (c - 1)], upy = s[2 * (c - 1) + 1];
+        }
+        const double v = std::sqrt(vsx * vsx + vsy * vsy);
+        ds[2 * c] = (vsx - v * ux) * invK + a * (upx - ux);
+        ds[2 * c + 1] = (vsy - v * uy) * invK + a * (upy - uy);
+      }
+      const double fcx = -cx * ux, fcy = -cy * uy;
+      colx += fcx;
+      coly += fcy;
+      colm += -y * fcx;
+    }
+    fx += colx;
+    fy += coly;
+    m += x * coly + colm;
+    if constexpr (PerWheel)
+      if (wh >= 0) {
+        wheels[wh].fx_N += colx;
+        wheels[wh].fy_N += coly;
+      }
+  }
+  TrackForces f;
+  f.longitudinal_N = fx;
+  f.lateral_N = fy;
+  f.moment_Nm = m;
+  f.drive_torque_Nm = fx * geom_.drive_wheel_radius_m;
+  if (std::abs(w) < kPoleYawRate) {
+    f.spin_pole_at_infinity = true;
+  } else {
+    f.spin_pole_at_infinity = false;
+    f.spin_pole_x_m = -k.vy_mps / w;
+    f.spin_pole_y_m = (k.vx_mps - vt) / w;
+  }
+  return f;
+}
+
+TrackForces ShearCellsContact::evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
+                                        std::span<double> dxdt, WheelForce* wheels) const {
+  const std::size_t n = geom_.wheel_x_m.size();
+  std::array<double, kMaxRoadWheels> buffer;  // NOLINT: written by wheel_loads() before any read
+  const std::span<double> N(buffer.data(), n);
+  const LoadStatus status = wheel_loads(load, N);
+  const bool classic = params_.formulation == ShearFormulation::Classic;
+  if (!classic && (x.size() != 2 * cell_count() || dxdt.size() != 2 * cell_count()))
+    throw ConfigError({}, "x", fmt::format("expected {} shear states, got {} (derivatives {})", 2 * cell_count(),
+                                           x.size(), dxdt.size()));
+  TrackForces f;
+  if (classic)
+    f = wheels ? run<true, true>(k, N.data(), x, dxdt, wheels) : run<true, false>(k, N.data(), x, dxdt, wheels);
+  else
+    f = wheels ? run<false, true>(k, N.data(), x, dxdt, wheels) : run<false, false>(k, N.data(), x, dxdt, wheels);
+  f.load_status = status;
+  // Load moved off the end wheels by the span tensions (before any lift-off clamp).
+  const auto [Tf, Tr] = span_tensions(load.tension_force_N);
+  f.wheel_lift_N = load.normal_load_N > 0.0
+                       ? Tf * std::sin(geom_.front_track_angle_rad) + Tr * std::sin(geom_.rear_track_angle_rad)
+                       : 0.0;
+  return f;
+}
+
+void ShearCellsContact::cells(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
+                              std::span<CellDiagnostics> out) const {
+  if (out.size() != cell_count())
+    throw ConfigError({}, "out", fmt::format("expected {} cells, got {}", cell_count(), out.size()));
+  std::vector<double> N(geom_.wheel_x_m.size());
+  wheel_loads(load, N);
+  const bool classic = params_.formulation == ShearFormulation::Classic;
+  if (!classic && x.size() != 2 * cell_count())
+    throw ConfigError({}, "x", fmt::format("expected {} shear states, got {}", 2 * cell_count(), x.size()));
+  const double K = params_.shear_modulus_m;
+  const double vt = k.belt_speed_mps, w = k.yaw_rate_radps, half = 0.5 * geom_.contact_length_m;
+  for (std::size_t iy = 0; iy < ny_; ++iy)
+    for (std::size_t ix = 0; ix < nx_; ++ix) {
+      const std::size_t c = iy * nx_ + ix;
+      CellDiagnostics& d = out[c];
+      d.x_m = xc_[ix];
+      d.y_m = yc_[iy];
+      d.wheel = column_wheel_[ix];
+      d.pressure_Pa = d.wheel >= 0 ? N[static_cast<std::size_t>(d.wheel)] * inv_wheel_area_[static_cast<std::size_t>(d.wheel)] : 0.0;
+      d.slide_vx_mps = k.vx_mps - w * d.y_m - vt;
+      d.slide_vy_mps = k.vy_mps + w * d.x_m;
+      const double v = std::hypot(d.slide_vx_mps, d.slide_vy_mps);
+      if (classic) {
+        const double dist = vt >= 0.0 ? half - d.x_m : d.x_m + half;
+        d.contact_time_s = dist / std::max(std::abs(vt), kMinBeltSpeed);
+        d.shear_x_m = d.slide_vx_mps * d.contact_time_s;
+        d.shear_y_m = d.slide_vy_mps * d.contact_time_s;
+        const double g = v > 0.0 ? janosi(v * d.contact_time_s, K) / v : 0.0;
+        d.utilisation_x = g * d.slide_vx_mps;
+        d.utilisation_y = g * d.slide_vy_mps;
+      } else {
+        d.utilisation_x = x[2 * c];
+        d.utilisation_y = x[2 * c + 1];
+        const double u = std::hypot(d.utilisation_x, d.utilisation_y);
+        const double r = -K * std::log1p(-std::min(u, kMaxUtilisation));
+        d.shear_x_m = u > 0.0 ? r * d.utilisation_x / u : 0.0;
+        d.shear_y_m = u > 0.0 ? r * d.utilisation_y / u : 0.0;
+      }
+      d.stress_x_Pa = -geom_.mu_longitudinal * d.pressure_Pa * d.utilisation_x;
+      d.stress_y_Pa = -geom_.mu_lateral * d.pressure_Pa * d.utilisation_y;
+    }
+}
+
+void ShearCellsContact::steady_state(const TrackKinematics& k, std::span<double> x) const {
+  if (params_.formulation == ShearFormulation::Classic) return;
+  if (x.size() != 2 * cell_count())
+    throw ConfigError({}, "x", fmt::format("expected {} shear states, got {}", 2 * cell_count(), x.size()));
+  const double invK = 1.0 / params_.shear_modulus_m;
+  const double vt = k.belt_speed_mps, w = k.yaw_rate_radps, a = std::abs(vt) / dx_;
+  for (std::size_t iy = 0; iy < ny_; ++iy) {
+    double upx = 0.0, upy = 0.0;
+    for (std::size_t q = 0; q < nx_; ++q) {
+      const std::size_t ix = vt >= 0.0 ? nx_ - 1 - q : q;  // upwind order
+      const std::size_t c = iy * nx_ + ix;
+      const double vsx = k.vx_mps - w * yc_[iy] - vt, vsy = k.vy_mps + w * xc_[ix];
+      const double v = std::sqrt(vsx * vsx + vsy * vsy);
+      const double den = v * invK + a;
+      if (den > 0.0) {  // 0 = (v_s - |v_s| s)/K + a (s_up - s)
+        x[2 * c] = (vsx * invK + a * upx) / den;
+        x[2 * c + 1] = (vsy * invK + a * upy) / den;
+      }
+      upx = x[2 * c];
+      upy = x[2 * c + 1];
+    }
+  }
+}
+
+double ShearCellsContact::stiffness_rate(const TrackKinematics& k) const {
+  const double invK = 1.0 / params_.shear_modulus_m;
+  const double vt = k.belt_speed_mps, w = k.yaw_rate_radps, a = std::abs(vt) / dx_;
+  double worst = 0.0;
+  for (std::size_t iy = 0; iy < ny_; ++iy)
+    for (std::size_t ix = 0; ix < nx_; ++ix) {
+      const double vsx = k.vx_mps - w * yc_[iy] - vt, vsy = k.vy_mps + w * xc_[ix];
+      worst = std::max(worst, std::sqrt(vsx * vsx + vsy * vsy) * invK + a);
+    }
+  return worst;
+}
+
+std::shared_ptr<const ContactModel> make_shear_cells_contact(const TrackModuleParams& geometry, const Vehicle& vehicle,
+                                                             const ShearCellsParams& params) {
+  const Track& t = vehicle.track;
+  if (!t.running_gear)
+    throw ConfigError({}, "vehicle.track.running_gear",
+                      "the shear_cells contact model needs the track's running_gear group (sprocket, shoe_pitch_m, "
+                      "pretension_N)");
+  ShearCellsLayout layout;
+  layout.shoe_pitch_m = t.running_gear->shoe_pitch_m;
+  layout.shoe_width_m = t.shoe_width_m;
+  layout.pretension_N = t.running_gear->pretension_N;
+  layout.sprocket = t.running_gear->sprocket;
+  try {
+    return std::make_shared<const ShearCellsContact>(geometry, layout, params);
+  } catch (const ConfigError& e) {
+    const std::string& f = e.field();
+    std::string mapped = "shear_cells." + f;
+    if (f == "shoe_pitch_m" || f == "pretension_N" || f == "sprocket")
+      mapped = "vehicle.track.running_gear." + f;
+    else if (f == "shoe_width_m")
+      mapped = "vehicle.track.shoe_width_m";
+    else if (f.starts_with("wheel_x_m") || f.find("_rad") != std::string::npos || f == "contact_length_m" ||
+             f.starts_with("mu_") || f == "drive_wheel_radius_m" || f == "regularisation_speed_mps")
+      mapped = f;  // geometry: named by the caller that built it
+    throw ConfigError(e.file(), mapped, e.problem());
+  }
+}
+
+}  // namespace trackdyn::contact
