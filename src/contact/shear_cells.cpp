@@ -39,6 +39,8 @@ ShearCellsContact::ShearCellsContact(TrackModuleParams geometry, ShearCellsLayou
   const double K = params_.shear_modulus_m;
   if (!(K > 0.0) || !std::isfinite(K))
     throw ConfigError({}, "shear_modulus_m", fmt::format("expected a shear deformation modulus K > 0 m, got {:g}", K));
+  if (!(params_.damping_ratio >= 0.0) || !(params_.damping_ratio <= 10.0))
+    throw ConfigError({}, "damping_ratio", fmt::format("expected a damping ratio in [0, 10], got {:g}", params_.damping_ratio));
   if (params_.cells_along < 1 || params_.cells_along > 64)
     throw ConfigError({}, "cells_along", fmt::format("expected 1 to 64 cells per shoe along, got {}", params_.cells_along));
   if (params_.cells_across < 1 || params_.cells_across > 64)
@@ -115,6 +117,11 @@ ShearCellsContact::ShearCellsContact(TrackModuleParams geometry, ShearCellsLayou
   inv_wheel_area_.resize(n);
   for (std::size_t w = 0; w < n; ++w) inv_wheel_area_[w] = 1.0 / (columns[w] * dx_ * layout_.shoe_width_m);
 
+  // T_d = 2 zeta / omega_0 with omega_0 = sqrt(mu g / K), the hull's frequency on the initial shear
+  // stiffness mu W / K (independent of the mass); mu: the larger coefficient, g the standard value.
+  const double mu = std::max(geom_.mu_longitudinal, geom_.mu_lateral);
+  damping_time_s_ = mu > 0.0 ? 2.0 * params_.damping_ratio * std::sqrt(K / (mu * kStandardGravity)) : 0.0;
+
   base_ = geom_;
   base_.front_track_angle_rad = 0.0;
   base_.rear_track_angle_rad = 0.0;
@@ -186,6 +193,7 @@ TrackForces ShearCellsContact::run(const TrackKinematics& k, const double* N, st
   const double vt = k.belt_speed_mps, w = k.yaw_rate_radps;
   const double half = 0.5 * geom_.contact_length_m;
   const double a = std::abs(vt) / dx_;       // transport rate |c| / dx
+  const double Td = damping_time_s_;
   const bool forward = vt >= 0.0;            // material enters at the front (x = +L/2)
   const double inv_vt = 1.0 / std::max(std::abs(vt), kMinBeltSpeed);
   const std::size_t nw = geom_.wheel_x_m.size();
@@ -225,8 +233,19 @@ TrackForces ShearCellsContact::run(const TrackKinematics& k, const double* N, st
           upx = s[2 * (c - 1)], upy = s[2 * (c - 1) + 1];
         }
         const double v = std::sqrt(vsx * vsx + vsy * vsy);
-        ds[2 * c] = (vsx - v * ux) * invK + a * (upx - ux);
-        ds[2 * c + 1] = (vsy - v * uy) * invK + a * (upy - uy);
+        const double dsx = (vsx - v * ux) * invK + a * (upx - ux);
+        const double dsy = (vsy - v * uy) * invK + a * (upy - uy);
+        ds[2 * c] = dsx;
+        ds[2 * c + 1] = dsy;
+        // Transient damping, saturated so that the friction limit is never exceeded.
+        ux += Td * dsx;
+        uy += Td * dsy;
+        const double u2 = ux * ux + uy * uy;
+        if (u2 > 1.0) {
+          const double inv = 1.0 / std::sqrt(u2);
+          ux *= inv;
+          uy *= inv;
+        }
       }
       const double fcx = -cx * ux, fcy = -cy * uy;
       colx += fcx;
@@ -290,6 +309,8 @@ void ShearCellsContact::cells(const TrackKinematics& k, const TrackLoad& load, s
   const bool classic = params_.formulation == ShearFormulation::Classic;
   if (!classic && x.size() != 2 * cell_count())
     throw ConfigError({}, "x", fmt::format("expected {} shear states, got {}", 2 * cell_count(), x.size()));
+  std::vector<double> ds(classic ? 0 : x.size());
+  if (!classic) evaluate(k, load, x, ds);  // the state rates enter the damping term
   const double K = params_.shear_modulus_m;
   const double vt = k.belt_speed_mps, w = k.yaw_rate_radps, half = 0.5 * geom_.contact_length_m;
   for (std::size_t iy = 0; iy < ny_; ++iy)
@@ -303,14 +324,15 @@ void ShearCellsContact::cells(const TrackKinematics& k, const TrackLoad& load, s
       d.slide_vx_mps = k.vx_mps - w * d.y_m - vt;
       d.slide_vy_mps = k.vy_mps + w * d.x_m;
       const double v = std::hypot(d.slide_vx_mps, d.slide_vy_mps);
+      double ux, uy;  // stress utilisation
       if (classic) {
         const double dist = vt >= 0.0 ? half - d.x_m : d.x_m + half;
         d.contact_time_s = dist / std::max(std::abs(vt), kMinBeltSpeed);
         d.shear_x_m = d.slide_vx_mps * d.contact_time_s;
         d.shear_y_m = d.slide_vy_mps * d.contact_time_s;
         const double g = v > 0.0 ? janosi(v * d.contact_time_s, K) / v : 0.0;
-        d.utilisation_x = g * d.slide_vx_mps;
-        d.utilisation_y = g * d.slide_vy_mps;
+        d.utilisation_x = ux = g * d.slide_vx_mps;
+        d.utilisation_y = uy = g * d.slide_vy_mps;
       } else {
         d.utilisation_x = x[2 * c];
         d.utilisation_y = x[2 * c + 1];
@@ -318,9 +340,13 @@ void ShearCellsContact::cells(const TrackKinematics& k, const TrackLoad& load, s
         const double r = -K * std::log1p(-std::min(u, kMaxUtilisation));
         d.shear_x_m = u > 0.0 ? r * d.utilisation_x / u : 0.0;
         d.shear_y_m = u > 0.0 ? r * d.utilisation_y / u : 0.0;
+        ux = d.utilisation_x + damping_time_s_ * ds[2 * c];
+        uy = d.utilisation_y + damping_time_s_ * ds[2 * c + 1];
+        const double m = std::hypot(ux, uy);
+        if (m > 1.0) ux /= m, uy /= m;
       }
-      d.stress_x_Pa = -geom_.mu_longitudinal * d.pressure_Pa * d.utilisation_x;
-      d.stress_y_Pa = -geom_.mu_lateral * d.pressure_Pa * d.utilisation_y;
+      d.stress_x_Pa = -geom_.mu_longitudinal * d.pressure_Pa * ux;
+      d.stress_y_Pa = -geom_.mu_lateral * d.pressure_Pa * uy;
     }
 }
 

@@ -12,7 +12,8 @@
 //     ds/dt + c ds/dx = (v_slide - |v_slide| s) / K          (upwind in x, s = 0 at the entering edge)
 // which for monotonic sliding is exactly dj/dt + c dj/dx = v_slide with tau = p mu (1 - e^{-|j|/K}),
 // stays bounded and smooth at zero belt speed, and becomes Coulomb friction for K -> 0.
-// Stress: tau = -p (mu_L s_x, mu_T s_y). Track axes as contact_model.hpp (x forward, y left, origin C).
+// Stress: tau = -p (mu_L u_x, mu_T u_y), u = sat(s + T_d ds/dt) (|u| <= 1; the damping term acts only
+// while the states change, see docs). Track axes as contact_model.hpp (x forward, y left, origin C).
 #include <array>
 #include <cstddef>
 #include <memory>
@@ -41,6 +42,7 @@ enum class PressureSpread {
 // Parameters of the model (the scenario's `contact: {model: shear_cells, shear_cells: {...}}` group).
 struct ShearCellsParams {
   double shear_modulus_m = 0.02;  // K
+  double damping_ratio = 0.5;     // zeta of the hull's vibration on the contact's shear stiffness
   int cells_along = 1;            // per shoe, along the track
   int cells_across = 2;           // per shoe, across the track
   ShearFormulation formulation = ShearFormulation::Transport;
@@ -52,6 +54,11 @@ struct ShearCellsParams {
             {.unit = "m", .doc = "shear deformation modulus K of tau = p mu (1 - exp(-j/K)); ASSUMED default, rubber pads "
                                  "on firm ground are of the order of centimetres",
              .min = 0.0, .max = 10.0, .min_open = true});
+    v.field("damping_ratio", damping_ratio,
+            {.doc = "transient damping of the shear states: damping ratio zeta of the hull's rigid-body vibration on "
+                    "the initial shear stiffness mu W / K, i.e. tau = -p mu sat(s + T_d ds/dt), T_d = 2 zeta sqrt(K / (mu "
+                    "g)); acts only while the states change (steady results do not depend on it); ASSUMED default",
+             .min = 0.0, .max = 10.0});
     v.field("cells_along", cells_along, {.doc = "cells per shoe along the track", .min = 1, .max = 64});
     v.field("cells_across", cells_across, {.doc = "cells per shoe across the track", .min = 1, .max = 64});
     v.choice("formulation", formulation,
@@ -104,6 +111,7 @@ class ShearCellsContact final : public ContactModel {
   std::size_t cell_count() const { return nx_ * ny_; }
   double cell_length_m() const { return dx_; }
   double cell_width_m() const { return dy_; }
+  double damping_time_s() const { return damping_time_s_; }
   const ShearCellsParams& params() const { return params_; }
   const ShearCellsLayout& layout() const { return layout_; }
 
@@ -134,6 +142,7 @@ class ShearCellsContact final : public ContactModel {
   ShearCellsParams params_;
   std::size_t shoes_ = 0, nx_ = 0, ny_ = 0;
   double dx_ = 0, dy_ = 0, area_ = 0;
+  double damping_time_s_ = 0;  // T_d
   std::vector<double> xc_, yc_;      // column / row centres
   std::vector<int> column_wheel_;    // wheel index per column (-1 none)
   std::vector<double> inv_wheel_area_;  // 1 / area carrying each wheel's load

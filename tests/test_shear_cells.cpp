@@ -1,0 +1,673 @@
+// Tests of the shear_cells contact model (src/contact/shear_cells.cpp, docs/shear_cells.md).
+// Expected values come from closed forms (the integral of the Janosi-Hanamoto law along the contact,
+// Coulomb friction of the seed-000 track module, force balance on a slope, v^2 / (2 mu g)), from
+// symmetry and from convergence, never from the model's own output.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "trackdyn/contact/shear_cells.hpp"
+#include "trackdyn/contact/track_module.hpp"
+#include "trackdyn/core/error.hpp"
+#include "trackdyn/core/vehicle.hpp"
+#include "trackdyn/io/yaml.hpp"
+
+using namespace trackdyn;
+using namespace trackdyn::contact;
+
+namespace {
+
+constexpr double kG = 9.81;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Five wheels, each carrying an equal share of the contact length (wheel q at (q + 1/2) L / 5 - L/2):
+// with a central load and tributary spread the pressure is uniform, W / (L b).
+TrackModuleParams uniform_geometry(double L = 3.2, double mu = 0.8) {
+  TrackModuleParams g;
+  g.contact_length_m = L;
+  for (int q = 0; q < 5; ++q) g.wheel_x_m.push_back((q + 0.5) * L / 5 - 0.5 * L);
+  g.mu_longitudinal = mu;
+  g.mu_lateral = mu;
+  g.drive_wheel_radius_m = 0.249;
+  g.regularisation_speed_mps = 1e-9;
+  return g;
+}
+
+// M113-like track (Project Chrono's M113: 5 road wheels at 0.667 m, shoe pitch 0.154 m, pad ~0.38 m).
+TrackModuleParams m113_geometry() {
+  TrackModuleParams g;
+  g.contact_length_m = 4 * 0.667 + 0.154;
+  for (int q = -2; q <= 2; ++q) g.wheel_x_m.push_back(0.667 * q);
+  g.mu_longitudinal = 0.8;
+  g.mu_lateral = 0.8;
+  g.drive_wheel_radius_m = 0.249;
+  g.regularisation_speed_mps = 0.01;
+  return g;
+}
+
+// The same wheels with a shoe pitch of a quarter of the wheel spacing and 17 shoes: a column centre
+// under every wheel and the tributary boundaries on shoe boundaries.
+constexpr double kAlignedPitch = 0.667 / 4;
+TrackModuleParams aligned_geometry() {
+  TrackModuleParams g = m113_geometry();
+  g.contact_length_m = 17 * kAlignedPitch;
+  return g;
+}
+
+ShearCellsLayout layout(double pitch = 0.16, double width = 0.4) {
+  ShearCellsLayout l;
+  l.shoe_pitch_m = pitch;
+  l.shoe_width_m = width;
+  return l;
+}
+
+ShearCellsParams params(double K, int along, int across, ShearFormulation f = ShearFormulation::Transport,
+                        PressureSpread spread = PressureSpread::Tributary) {
+  ShearCellsParams p;
+  p.shear_modulus_m = K;
+  p.cells_along = along;
+  p.cells_across = across;
+  p.formulation = f;
+  p.pressure_spread = spread;
+  return p;
+}
+
+// Janosi-Hanamoto law integrated along a contact of length L under uniform pressure with j = i x:
+// F = mu W [1 - K / (i L) (1 - exp(-i L / K))].
+double closed_form_traction(double mu, double W, double K, double i, double L) {
+  return mu * W * (1.0 - K / (i * L) * (1.0 - std::exp(-i * L / K)));
+}
+
+// Forces at the steady state of the discretised transport for constant kinematics.
+TrackForces steady(const ShearCellsContact& c, const TrackKinematics& k, const TrackLoad& load) {
+  std::vector<double> x(c.state_size(), 0.0), dx(c.state_size(), 0.0);
+  c.steady_state(k, x);
+  return c.evaluate(k, load, x, dx);
+}
+
+// Classical RK4 on the contact states alone (kinematics held constant) from the undeformed contact.
+std::vector<double> integrate_states(const ShearCellsContact& c, const TrackKinematics& k, const TrackLoad& load,
+                                     double duration, double dt) {
+  const std::size_t n = c.state_size();
+  std::vector<double> x(n, 0.0), k1(n), k2(n), k3(n), k4(n), tmp(n);
+  const auto f = [&](const std::vector<double>& s, std::vector<double>& d) { c.evaluate(k, load, s, d); };
+  const int steps = static_cast<int>(std::ceil(duration / dt));
+  for (int s = 0; s < steps; ++s) {
+    f(x, k1);
+    for (std::size_t q = 0; q < n; ++q) tmp[q] = x[q] + 0.5 * dt * k1[q];
+    f(tmp, k2);
+    for (std::size_t q = 0; q < n; ++q) tmp[q] = x[q] + 0.5 * dt * k2[q];
+    f(tmp, k3);
+    for (std::size_t q = 0; q < n; ++q) tmp[q] = x[q] + dt * k3[q];
+    f(tmp, k4);
+    for (std::size_t q = 0; q < n; ++q) x[q] += dt / 6.0 * (k1[q] + 2 * k2[q] + 2 * k3[q] + k4[q]);
+  }
+  return x;
+}
+
+// A minimal rigid hull (x, y, yaw) on two contact models with static loads (no load transfer), on a
+// plane inclined by `slope` with its ascent along ground X, integrated with classical RK4. Stands in
+// for the planar model until it takes contact models. Tracks at +- gauge/2, CoG above the centres.
+struct TestHull {
+  explicit TestHull(const ContactModel& c) : contact(c) {}
+  const ContactModel& contact;
+  double mass = 11343, inertia = 28806, gauge = 2.159, slope = 0.0;
+  std::function<double(double)> belt_left, belt_right;
+
+  std::size_t size() const { return 6 + 2 * contact.state_size(); }
+  struct Out {
+    TrackForces left, right;
+  };
+  Out rhs(double t, const std::vector<double>& s, std::vector<double>& d) const {
+    const std::size_t m = contact.state_size();
+    const double psi = s[2], u = s[3], v = s[4], r = s[5];
+    const double yl = 0.5 * gauge, yr = -0.5 * gauge;
+    const double G = 0.5 * mass * kG * std::cos(slope);
+    const TrackLoad load{G, 0.0, 0.0};
+    const TrackKinematics kl{u - r * yl, v, r, belt_left(t)}, kr{u - r * yr, v, r, belt_right(t)};
+    const std::span<const double> x(s);
+    const std::span<double> dx(d);
+    Out o;
+    o.left = contact.evaluate(kl, load, x.subspan(6, m), dx.subspan(6, m));
+    o.right = contact.evaluate(kr, load, x.subspan(6 + m, m), dx.subspan(6 + m, m));
+    const double gx = -kG * std::sin(slope) * std::cos(psi), gy = kG * std::sin(slope) * std::sin(psi);
+    const double Fx = o.left.longitudinal_N + o.right.longitudinal_N, Fy = o.left.lateral_N + o.right.lateral_N;
+    const double Mz = o.left.moment_Nm + o.right.moment_Nm - (yl * o.left.longitudinal_N + yr * o.right.longitudinal_N);
+    d[0] = u * std::cos(psi) - v * std::sin(psi);
+    d[1] = u * std::sin(psi) + v * std::cos(psi);
+    d[2] = r;
+    d[3] = Fx / mass + gx + v * r;
+    d[4] = Fy / mass + gy - u * r;
+    d[5] = Mz / inertia;
+    return o;
+  }
+  // Integrates from state s at time t over `duration` with step dt; `each` sees every accepted step.
+  void run(double& t, std::vector<double>& s, double duration, double dt,
+           const std::function<void(double, const std::vector<double>&, const Out&)>& each = {}) const {
+    const std::size_t n = size();
+    std::vector<double> k1(n), k2(n), k3(n), k4(n), tmp(n);
+    const int steps = static_cast<int>(std::llround(duration / dt));
+    for (int q = 0; q < steps; ++q) {
+      const Out o = rhs(t, s, k1);
+      if (each) each(t, s, o);
+      for (std::size_t i = 0; i < n; ++i) tmp[i] = s[i] + 0.5 * dt * k1[i];
+      rhs(t + 0.5 * dt, tmp, k2);
+      for (std::size_t i = 0; i < n; ++i) tmp[i] = s[i] + 0.5 * dt * k2[i];
+      rhs(t + 0.5 * dt, tmp, k3);
+      for (std::size_t i = 0; i < n; ++i) tmp[i] = s[i] + dt * k3[i];
+      rhs(t + dt, tmp, k4);
+      for (std::size_t i = 0; i < n; ++i) s[i] += dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+      t += dt;
+    }
+  }
+};
+
+// The seed-000 track module as a stateless contact model (test-local, forwards to contact::evaluate).
+class ModuleContact final : public ContactModel {
+ public:
+  explicit ModuleContact(TrackModuleParams p) : p_(std::move(p)) {}
+  std::string_view name() const override { return "track_module"; }
+  const TrackModuleParams& geometry() const override { return p_; }
+  const VariableList& state_variables() const override { return none_; }
+  void initial_state(std::span<double>) const override {}
+  TrackForces evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double>, std::span<double>,
+                       WheelForce* wheels = nullptr) const override {
+    return contact::evaluate(p_, k, load, wheels);
+  }
+
+ private:
+  TrackModuleParams p_;
+  VariableList none_;
+};
+
+double ramp(double t, double v, double t_ramp) { return v * std::clamp(t / t_ramp, 0.0, 1.0); }
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------------
+// Straight-line traction vs slip, uniform pressure: the closed-form integral of the shear law.
+
+TEST(ShearCells, TractionVsSlipMatchesClosedFormIntegral) {
+  const double L = 3.2, K = 0.02, W = 40000.0, mu = 0.8, Vt = 2.0;
+  const ShearCellsContact c(uniform_geometry(L, mu), layout(), params(K, 4, 2));
+  const ShearCellsContact fine(uniform_geometry(L, mu), layout(), params(K, 32, 2));
+  const TrackLoad load{W, 0.0, 0.0};
+  // Uniform pressure: every cell carries W / (L b).
+  std::vector<CellDiagnostics> cells(c.cell_count());
+  std::vector<double> x(c.state_size(), 0.0);
+  c.cells({0, 0, 0, Vt}, load, x, cells);
+  for (const auto& d : cells) ASSERT_NEAR(d.pressure_Pa, W / (L * 0.4), 1e-9 * W);
+  for (double i : {0.002, 0.01, 0.05, 0.2, 0.6}) {
+    const TrackKinematics k{Vt * (1.0 - i), 0.0, 0.0, Vt};  // slip i = 1 - v / V_t
+    const double expected = closed_form_traction(mu, W, K, i, L);
+    // First-order upwind: within 1.5 % at 4 cells per shoe (dx = 4 cm), 0.2 % at 32, error falling ~1/dx.
+    const TrackForces f = steady(c, k, load), ff = steady(fine, k, load);
+    EXPECT_NEAR(f.longitudinal_N, expected, 1.5e-2 * expected) << "slip " << i;
+    EXPECT_NEAR(ff.longitudinal_N, expected, 2e-3 * expected) << "slip " << i;
+    EXPECT_LT(std::abs(ff.longitudinal_N - expected), 0.25 * std::abs(f.longitudinal_N - expected) + 1e-9 * W);
+    EXPECT_NEAR(f.lateral_N, 0.0, 1e-9 * W);
+    EXPECT_NEAR(f.moment_Nm, 0.0, 1e-9 * W * L);
+    // The classic contact-time formula is exact for straight-line slip (j = i x), up to the midpoint rule.
+    const ShearCellsContact classic(uniform_geometry(L, mu), layout(), params(K, 4, 2, ShearFormulation::Classic));
+    const TrackForces fc = classic.evaluate(k, load, {}, {});
+    EXPECT_NEAR(fc.longitudinal_N, expected, 5e-3 * expected + 1e-6 * W) << "classic, slip " << i;
+  }
+}
+
+TEST(ShearCells, TimeIntegrationReachesTheClosedFormSteadyState) {
+  const double L = 3.2, K = 0.02, W = 40000.0, mu = 0.8, Vt = 2.0, i = 0.05;
+  const ShearCellsContact c(uniform_geometry(L, mu), layout(), params(K, 2, 1));
+  const TrackLoad load{W, 0.0, 0.0};
+  const TrackKinematics k{Vt * (1.0 - i), 0.0, 0.0, Vt};
+  const double dt = 0.5 / c.stiffness_rate(k);  // well inside RK4's stability limit (2.8 / rate)
+  const std::vector<double> x = integrate_states(c, k, load, 3.0 * L / Vt, dt);
+  std::vector<double> dx(c.state_size());
+  const TrackForces f = c.evaluate(k, load, x, dx);
+  EXPECT_NEAR(f.longitudinal_N, closed_form_traction(mu, W, K, i, L), 3e-3 * mu * W);
+  double worst = 0.0;
+  for (double v : dx) worst = std::max(worst, std::abs(v));
+  EXPECT_LT(worst, 1e-6) << "not steady";
+}
+
+// ---------------------------------------------------------------------------------------------------
+// K -> 0: Coulomb friction, i.e. the seed-000 track module with a vanishing regularisation speed.
+
+TEST(ShearCells, SmallKIsCoulombLikeTheTrackModule) {
+  // One column per wheel at the wheel position (under_wheel spread, one cell along, one across), so the
+  // kinematics of each loaded cell are those of the track module's wheel.
+  const TrackModuleParams g = aligned_geometry();
+  TrackModuleParams coulomb = g;
+  coulomb.regularisation_speed_mps = 1e-12;
+  const ShearCellsLayout lay = layout(kAlignedPitch, 0.38);
+  const TrackLoad load{50000.0, 0.2, 0.0};
+  const std::vector<TrackKinematics> cases = {
+      {3.0, 0.1, 0.3, 3.2},   // turning, driving
+      {2.0, -0.2, -0.5, 1.5},
+      {0.3, 0.05, 0.6, 0.0},  // held track, pivoting hull
+      {-1.0, 0.1, 0.2, -1.3},  // reversing
+      {0.0, 0.0, 0.4, 0.6},   // pivot
+  };
+  for (const auto& k : cases) {
+    const TrackForces ref = evaluate(coulomb, k, load);
+    double previous = 1e300;
+    for (double K : {1e-2, 1e-3, 1e-4, 1e-5}) {
+      const ShearCellsContact c(g, lay, params(K, 1, 1, ShearFormulation::Transport, PressureSpread::UnderWheel));
+      const TrackForces f = steady(c, k, load);
+      const double err = std::abs(f.longitudinal_N - ref.longitudinal_N) + std::abs(f.lateral_N - ref.lateral_N) +
+                         std::abs(f.moment_Nm - ref.moment_Nm) / g.contact_length_m;
+      EXPECT_LE(err, previous + 1e-9 * load.normal_load_N) << "error must fall with K, K = " << K;
+      previous = err;
+      if (K == 1e-5) {
+        EXPECT_LT(err, 2e-3 * 0.8 * load.normal_load_N) << "vx " << k.vx_mps << " belt " << k.belt_speed_mps;
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Zero belt speed: bounded states and forces; the classic formula diverges.
+
+TEST(ShearCells, ClassicFormulaDivergesAsBeltSpeedGoesToZeroTransportStaysBounded) {
+  const double L = 3.2, K = 0.02, W = 40000.0, mu = 0.8;
+  const TrackModuleParams g = uniform_geometry(L, mu);
+  const TrackLoad load{W, 0.0, 0.0};
+  const ShearCellsContact classic(g, layout(), params(K, 2, 2, ShearFormulation::Classic));
+  const ShearCellsContact transport(g, layout(), params(K, 2, 2));
+  std::vector<CellDiagnostics> cells(classic.cell_count());
+  for (double Vt : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5}) {
+    // Contact time of the cell nearest the trailing edge: t = d / V_t.
+    classic.cells({Vt, 0, 0, Vt}, load, {}, cells);
+    double t_max = 0.0;
+    for (const auto& d : cells) t_max = std::max(t_max, d.contact_time_s);
+    EXPECT_NEAR(t_max, (L - 0.5 * classic.cell_length_m()) / Vt, 1e-9 / Vt);
+    // Force sensitivity to the hull speed at zero sliding: with j = v d / V_t and uniform pressure,
+    // dF/dv = -mu W L / (2 K V_t) (midpoint rule exact for the linear part): it diverges as V_t -> 0.
+    const double h = 1e-4 * K * Vt / L;
+    const double gradient = (classic.evaluate({Vt + h, 0, 0, Vt}, load, {}, {}).longitudinal_N -
+                             classic.evaluate({Vt - h, 0, 0, Vt}, load, {}, {}).longitudinal_N) /
+                            (2 * h);
+    const double expected = -mu * W * L / (2 * K * Vt);
+    EXPECT_NEAR(gradient, expected, 1e-3 * std::abs(expected)) << "V_t " << Vt;
+    // Transport: the forces depend on the states only (not on the hull speed), and the state
+    // equations' rates stay below 2 |v| / K + |V_t| / dx: bounded as V_t -> 0.
+    std::vector<double> x(transport.state_size(), 0.3), d1(transport.state_size()), d2(transport.state_size());
+    TrackKinematics k{Vt - 1e-3, 0, 0, Vt};
+    EXPECT_LE(transport.stiffness_rate(k), 1e-3 / K + Vt / transport.cell_length_m() + 1e-9);
+    const double f1 = transport.evaluate(k, load, x, d1).longitudinal_N;
+    EXPECT_TRUE(all_finite(d1));
+    for (double v : d1) EXPECT_LE(std::abs(v), 2 * 1e-3 / K + Vt / transport.cell_length_m() + 1e-12);
+    if (transport.damping_time_s() == 0.0) {
+      k.vx_mps += 1.0;
+      EXPECT_EQ(transport.evaluate(k, load, x, d2).longitudinal_N, f1);
+    }
+    EXPECT_LE(std::abs(f1), mu * W * (1 + 1e-12));
+  }
+  // At exactly zero belt speed and no sliding nothing changes: no creep, zero force.
+  std::vector<double> x(transport.state_size(), 0.0), dx(transport.state_size());
+  const TrackForces f0 = transport.evaluate({0.0, 0.0, 0.0, 0.0}, load, x, dx);
+  EXPECT_EQ(f0.longitudinal_N, 0.0);
+  for (double v : dx) EXPECT_EQ(v, 0.0);
+  // Without damping the force depends on the states only, whatever the hull speed.
+  ShearCellsParams undamped = params(K, 2, 2);
+  undamped.damping_ratio = 0.0;
+  const ShearCellsContact plain(g, layout(), undamped);
+  std::vector<double> xs(plain.state_size(), 0.3), d(plain.state_size());
+  EXPECT_EQ(plain.evaluate({0.0, 0, 0, 0}, load, xs, d).longitudinal_N,
+            plain.evaluate({5.0, 0, 0, 0}, load, xs, d).longitudinal_N);
+}
+
+TEST(ShearCells, PivotKinematicsGiveBoundedSmoothForcesAtZeroBeltSpeed) {
+  // Held belt, hull yawing about the track centre from the undeformed contact: states stay in the
+  // unit disc and the moment changes no faster than the bound from |ds/dt| <= 2 |v| / K:
+  // |dM/dt| <= sum_cells mu p A |x| 2 |v| / K (undamped, so the stress is -mu p s).
+  ShearCellsParams p = params(0.02, 2, 2);
+  p.damping_ratio = 0.0;
+  const ShearCellsContact c(m113_geometry(), layout(0.154, 0.38), p);
+  const TrackLoad load{55000.0, 0.0, 0.0};
+  for (double w : {-0.5, -0.05, -0.005, 0.0, 0.005, 0.05, 0.5}) {
+    const TrackKinematics k{0.0, 0.0, w, 0.0};
+    std::vector<CellDiagnostics> cells(c.cell_count());
+    std::vector<double> x(c.state_size(), 0.0), dx(c.state_size());
+    c.cells(k, load, x, cells);
+    double bound = 0.0;
+    for (const auto& d : cells)
+      bound += 0.8 * d.pressure_Pa * c.cell_length_m() * c.cell_width_m() * std::abs(d.x_m) * 2 *
+               std::hypot(d.slide_vx_mps, d.slide_vy_mps) / 0.02;
+    const double dt = 1e-3;
+    double previous = 0.0;
+    for (int step = 1; step <= 2000; ++step) {
+      // one RK4 step from x
+      const std::size_t n = x.size();
+      std::vector<double> k1(n), k2(n), k3(n), k4(n), tmp(n);
+      c.evaluate(k, load, x, k1);
+      for (std::size_t q = 0; q < n; ++q) tmp[q] = x[q] + 0.5 * dt * k1[q];
+      c.evaluate(k, load, tmp, k2);
+      for (std::size_t q = 0; q < n; ++q) tmp[q] = x[q] + 0.5 * dt * k2[q];
+      c.evaluate(k, load, tmp, k3);
+      for (std::size_t q = 0; q < n; ++q) tmp[q] = x[q] + dt * k3[q];
+      c.evaluate(k, load, tmp, k4);
+      for (std::size_t q = 0; q < n; ++q) x[q] += dt / 6.0 * (k1[q] + 2 * k2[q] + 2 * k3[q] + k4[q]);
+      ASSERT_TRUE(all_finite(x));
+      for (std::size_t i = 0; i + 1 < n; i += 2) ASSERT_LE(std::hypot(x[i], x[i + 1]), 1.0 + 1e-9);
+      const TrackForces f = c.evaluate(k, load, x, dx);
+      ASSERT_LE(std::abs(f.moment_Nm - previous), bound * dt * (1 + 1e-9) + 1e-9) << "w " << w << " step " << step;
+      previous = f.moment_Nm;
+    }
+    // Yawing left (w > 0) the ground resists with a clockwise moment; none without yaw.
+    if (w > 0.0) {
+      EXPECT_LT(previous, 0.0);
+    } else if (w == 0.0) {
+      EXPECT_EQ(previous, 0.0);
+    }
+    // After 2 s of sliding (> K at all but the cells nearest the centre) the moment approaches the
+    // Coulomb moment of the track module with the same load.
+    if (std::abs(w) == 0.5) {
+      TrackModuleParams coulomb = m113_geometry();
+      coulomb.regularisation_speed_mps = 1e-12;
+      const double ref = evaluate(coulomb, k, load).moment_Nm;
+      EXPECT_NEAR(previous, ref, 0.1 * std::abs(ref));
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Convergence with the number of cells per shoe.
+
+TEST(ShearCells, ForcesConvergeWithCellsPerShoe) {
+  const TrackModuleParams g = aligned_geometry();
+  const TrackLoad load{55000.0, 0.1, 0.0};
+  const TrackKinematics k{4.0, 0.15, 0.25, 4.3};  // a turning outer track
+  std::vector<double> fx, fy, mz;
+  const std::vector<int> along = {2, 4, 8, 16, 32, 64};
+  for (int n : along) {
+    const ShearCellsContact c(g, layout(kAlignedPitch, 0.38), params(0.02, n, 2));
+    const TrackForces f = steady(c, k, load);
+    fx.push_back(f.longitudinal_N);
+    fy.push_back(f.lateral_N);
+    mz.push_back(f.moment_Nm);
+  }
+  // Errors against the finest grid fall by about half per doubling (first-order upwind).
+  for (std::size_t q = 1; q + 1 < along.size(); ++q) {
+    for (const auto* v : {&fx, &fy, &mz}) {
+      const double e0 = std::abs((*v)[q - 1] - v->back()), e1 = std::abs((*v)[q] - v->back());
+      EXPECT_LT(e1, 0.75 * e0 + 1e-9 * load.normal_load_N) << "cells_along " << along[q];
+    }
+  }
+  EXPECT_LT(std::abs(fy[3] - fy.back()), 2e-2 * std::abs(fy.back()));  // 16 cells per shoe: within 2 %
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Symmetry.
+
+TEST(ShearCells, MirrorSymmetry) {
+  const ShearCellsContact c(m113_geometry(), layout(0.154, 0.38), params(0.02, 2, 3));
+  const TrackLoad load{55000.0, 0.0, 0.0};
+  for (const TrackKinematics k : {TrackKinematics{3.0, 0.2, 0.3, 3.3}, TrackKinematics{0.5, -0.1, 0.4, 0.0},
+                                  TrackKinematics{-2.0, 0.1, -0.2, -1.8}}) {
+    // Left-right mirror (y -> -y): Fx same, Fy and M change sign. Transient from rest, not just steady.
+    const TrackKinematics km{k.vx_mps, -k.vy_mps, -k.yaw_rate_radps, k.belt_speed_mps};
+    const auto x = integrate_states(c, k, load, 0.5, 5e-4), xm = integrate_states(c, km, load, 0.5, 5e-4);
+    std::vector<double> d(c.state_size());
+    const TrackForces f = c.evaluate(k, load, x, d), fm = c.evaluate(km, load, xm, d);
+    const double tol = 1e-9 * load.normal_load_N;
+    EXPECT_NEAR(fm.longitudinal_N, f.longitudinal_N, tol);
+    EXPECT_NEAR(fm.lateral_N, -f.lateral_N, tol);
+    EXPECT_NEAR(fm.moment_Nm, -f.moment_Nm, tol * 3);
+    // Fore-aft mirror (x -> -x, driving <-> reversing: material now enters at the rear).
+    const TrackKinematics kr{-k.vx_mps, k.vy_mps, -k.yaw_rate_radps, -k.belt_speed_mps};
+    const auto xr = integrate_states(c, kr, load, 0.5, 5e-4);
+    const TrackForces fr = c.evaluate(kr, load, xr, d);
+    EXPECT_NEAR(fr.longitudinal_N, -f.longitudinal_N, tol);
+    EXPECT_NEAR(fr.lateral_N, f.lateral_N, tol);
+    EXPECT_NEAR(fr.moment_Nm, -f.moment_Nm, tol * 3);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Normal loads per road wheel with the track-tension change on the end wheels.
+
+TEST(ShearCells, WheelLoadsKeepTotalAndCentreUnderTrackTension) {
+  TrackModuleParams g = m113_geometry();
+  g.front_track_angle_rad = 20 * kDeg;
+  g.rear_track_angle_rad = 15 * kDeg;
+  ShearCellsLayout lay = layout(0.154, 0.38);
+  lay.pretension_N = 10000.0;
+  const ShearCellsContact c(g, lay, params(0.02, 1, 1));
+  ShearCellsLayout slack = lay;
+  slack.pretension_N = 0.0;
+  TrackModuleParams flat = g;
+  flat.front_track_angle_rad = flat.rear_track_angle_rad = 0.0;
+  const ShearCellsContact none(flat, slack, params(0.02, 1, 1));
+  const double G = 55000.0, xc = 0.1;
+  std::vector<double> N(5), N0(5);
+  none.wheel_loads({G, xc, 0.0}, N0);
+  for (double F : {0.0, 20000.0, -20000.0}) {
+    c.wheel_loads({G, xc, F}, N);
+    double sum = 0.0, mom = 0.0;
+    for (std::size_t q = 0; q < 5; ++q) {
+      sum += N[q];
+      mom += N[q] * g.wheel_x_m[q];
+      EXPECT_GE(N[q], 0.0);
+    }
+    EXPECT_NEAR(sum, G, 1e-9 * G);
+    EXPECT_NEAR(mom, G * xc, 1e-9 * G);
+    // Span tensions: slack side keeps the pretension, T_rear = T_front + F.
+    const auto [Tf, Tr] = c.span_tensions(F);
+    EXPECT_NEAR(Tr - Tf, F, 1e-9);
+    EXPECT_EQ(std::min(Tf, Tr), lay.pretension_N);
+    // Both end wheels carry less than without tension; the inner ones more.
+    EXPECT_LT(N[0], N0[0]);
+    EXPECT_LT(N[4], N0[4]);
+    EXPECT_GT(N[2], N0[2]);
+  }
+  c.wheel_loads({G, xc, 20000.0}, N);
+  std::vector<double> Nb(5);
+  c.wheel_loads({G, xc, -20000.0}, Nb);
+  EXPECT_LT(N[0], Nb[0]);  // driving tightens the rear span: the rear wheel loses more
+  EXPECT_GT(N[4], Nb[4]);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Whole-vehicle manoeuvres on the minimal test hull (static loads).
+
+TEST(ShearCells, ParkedOnTwentyDegreeSlopeWithBeltsHeldDoesNotCreep) {
+  const double slope = 20 * kDeg, K = 0.02;
+  const ShearCellsContact c(m113_geometry(), layout(0.154, 0.38), params(K, 1, 2));
+  TestHull hull{c};
+  hull.slope = slope;
+  hull.belt_left = hull.belt_right = [](double) { return 0.0; };
+  std::vector<double> s(hull.size(), 0.0);  // facing uphill, at rest, undeformed contact
+  double t = 0.0;
+  hull.run(t, s, 5.0, 1e-3);
+  const double x5 = s[0], y5 = s[1];
+  // Settling: the hull slides back until the shear states carry m g sin(theta); for monotonic loading
+  // the displacement is K ln(1 / (1 - tan(theta) / mu)) (a few cm at most with the overshoot).
+  const double settle = K * std::log(1.0 / (1.0 - std::tan(slope) / 0.8));
+  EXPECT_LT(x5, 0.0);
+  EXPECT_LT(std::abs(x5), 3.0 * settle);
+  EXPECT_GT(std::abs(x5), 0.5 * settle);
+  hull.run(t, s, 60.0, 2e-3);
+  ASSERT_TRUE(all_finite(s));
+  EXPECT_LT(std::hypot(s[0] - x5, s[1] - y5), 1e-3) << "moved in 60 s";
+  EXPECT_LT(std::abs(s[3]), 1e-5);
+  // The velocity-regularised track module creeps at v_reg tan(theta) / mu downhill.
+  const ModuleContact module(m113_geometry());
+  TestHull creeping{module};
+  creeping.slope = slope;
+  creeping.belt_left = creeping.belt_right = [](double) { return 0.0; };
+  std::vector<double> s2(creeping.size(), 0.0);
+  double t2 = 0.0;
+  creeping.run(t2, s2, 60.0, 2e-3);
+  EXPECT_LT(s2[0], -0.1);
+  EXPECT_NEAR(s2[3], -0.01 * std::tan(slope) / 0.8, 1e-4);
+}
+
+TEST(ShearCells, PivotTurnFromRestIsSmoothAndConvergesWithTimeStep) {
+  const ShearCellsContact c(m113_geometry(), layout(0.154, 0.38), params(0.02, 1, 2));
+  TestHull hull{c};
+  hull.belt_left = [](double t) { return ramp(t, -1.0, 0.5); };
+  hull.belt_right = [](double t) { return ramp(t, 1.0, 0.5); };
+  auto run = [&](double dt, double& max_jump) {
+    std::vector<double> s(hull.size(), 0.0);
+    double t = 0.0, previous = 0.0;
+    max_jump = 0.0;
+    hull.run(t, s, 4.0, dt, [&](double, const std::vector<double>&, const TestHull::Out& o) {
+      const double m = o.left.moment_Nm + o.right.moment_Nm;
+      max_jump = std::max(max_jump, std::abs(m - previous));
+      previous = m;
+    });
+    return s;
+  };
+  double jump1 = 0.0, jump2 = 0.0;
+  const auto s1 = run(1e-3, jump1), s2 = run(5e-4, jump2);
+  ASSERT_TRUE(all_finite(s1));
+  EXPECT_GT(s1[5], 0.1);               // turning left (counter-clockwise)
+  EXPECT_LT(std::abs(s1[3]), 1e-6);    // no forward motion: symmetric pivot
+  EXPECT_NEAR(s1[5], s2[5], 1e-6 * std::abs(s1[5]));  // time-step convergence
+  // Forces change continuously: per 1 ms step by far less than the friction moment scale.
+  const double scale = 0.8 * 11343 * kG * 0.5 * 2.822;
+  EXPECT_LT(jump1, 0.02 * scale);
+  EXPECT_LT(jump2, 0.6 * jump1 + 1e-9 * scale);
+}
+
+TEST(ShearCells, OneTrackHeldStartFromStandstillAndBrakingToAStop) {
+  const ShearCellsContact c(m113_geometry(), layout(0.154, 0.38), params(0.02, 1, 2));
+  {  // one track held, the other driving: a finite, steady turn about the held track
+    TestHull hull{c};
+    hull.belt_left = [](double) { return 0.0; };
+    hull.belt_right = [](double t) { return ramp(t, 2.0, 1.0); };
+    std::vector<double> s(hull.size(), 0.0);
+    double t = 0.0;
+    hull.run(t, s, 8.0, 1e-3);
+    ASSERT_TRUE(all_finite(s));
+    EXPECT_GT(s[5], 0.05);
+    EXPECT_LT(s[5], 2.0 / (0.5 * 2.159));  // slower than the kinematic limit V / (B/2)
+  }
+  {  // start from standstill: the hull follows the belts with a small slip
+    TestHull hull{c};
+    hull.belt_left = hull.belt_right = [](double t) { return ramp(t, 3.0, 2.0); };
+    std::vector<double> s(hull.size(), 0.0);
+    double t = 0.0;
+    hull.run(t, s, 6.0, 1e-3);
+    EXPECT_NEAR(s[3], 3.0, 1e-3);
+    EXPECT_NEAR(s[5], 0.0, 1e-12);
+  }
+  {  // braking to a stop: belts held from 5 m/s; skid distance ~ v^2 / (2 mu g), then at rest
+    TestHull hull{c};
+    const double v0 = 5.0, t_stop = 0.05;
+    hull.belt_left = hull.belt_right = [&](double t) { return v0 * std::clamp(1.0 - t / t_stop, 0.0, 1.0); };
+    std::vector<double> s(hull.size(), 0.0);
+    s[3] = v0;
+    double t = 0.0;
+    hull.run(t, s, 4.0, 5e-4);
+    const double x4 = s[0];
+    // The belts slow within 50 ms, so the full friction mu m g acts almost from the start: the skid
+    // distance is v0^2 / (2 mu g) up to the onset (|v0 t_stop / 2| at most) and the K-scale deformation.
+    EXPECT_NEAR(x4, v0 * v0 / (2 * 0.8 * kG), 0.5 * v0 * t_stop);
+    hull.run(t, s, 4.0, 1e-3);
+    ASSERT_TRUE(all_finite(s));
+    EXPECT_LT(std::abs(s[0] - x4), 1e-3) << "creep after the stop";
+    EXPECT_LT(std::abs(s[3]), 1e-4);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Bad input.
+
+TEST(ShearCells, BadParametersAreConfigErrors) {
+  const TrackModuleParams g = m113_geometry();
+  const auto field_of = [&](ShearCellsLayout l, ShearCellsParams p) -> std::string {
+    try {
+      ShearCellsContact c(g, l, p);
+    } catch (const ConfigError& e) {
+      return e.field();
+    }
+    return "";
+  };
+  const ShearCellsLayout good = layout(0.154, 0.38);
+  EXPECT_EQ(field_of(good, params(0.0, 1, 1)), "shear_modulus_m");
+  EXPECT_EQ(field_of(good, params(-0.01, 1, 1)), "shear_modulus_m");
+  EXPECT_EQ(field_of(good, params(std::nan(""), 1, 1)), "shear_modulus_m");
+  EXPECT_EQ(field_of(good, params(0.02, 0, 1)), "cells_along");
+  EXPECT_EQ(field_of(good, params(0.02, 1, 0)), "cells_across");
+  EXPECT_EQ(field_of(layout(0.7, 0.38), params(0.02, 1, 1)), "shoe_pitch_m");  // longer than the 0.667 m spacing
+  EXPECT_EQ(field_of(layout(0.0, 0.38), params(0.02, 1, 1)), "shoe_pitch_m");
+  EXPECT_EQ(field_of(layout(0.154, 0.0), params(0.02, 1, 1)), "shoe_width_m");
+  EXPECT_EQ(field_of(good, params(0.02, 1, 1)), "");
+
+  // Through the factory: fields named as in the input files.
+  Vehicle v;
+  v.track.contact_length_m = g.contact_length_m;
+  v.track.gauge_m = 2.159;
+  v.track.sprocket_radius_m = 0.249;
+  v.track.shoe_width_m = 0.38;
+  try {
+    make_shear_cells_contact(g, v, params(0.02, 1, 1));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "vehicle.track.running_gear");
+  }
+  v.track.running_gear = RunningGear{SprocketPosition::Front, 0.154, 0.0};
+  EXPECT_NO_THROW(make_shear_cells_contact(g, v, params(0.02, 1, 1)));
+  try {
+    make_shear_cells_contact(g, v, params(0.0, 1, 1));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "shear_cells.shear_modulus_m");
+  }
+  v.track.running_gear->shoe_pitch_m = 0.9;
+  try {
+    make_shear_cells_contact(g, v, params(0.02, 1, 1));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "vehicle.track.running_gear.shoe_pitch_m");
+  }
+}
+
+TEST(ShearCells, VehicleFileRunningGearIsValidated) {
+  const std::string base = R"(
+name: test
+mass_kg: 11343
+track:
+  contact_length_m: 2.822
+  gauge_m: 2.159
+  sprocket_radius_m: 0.249
+  shoe_width_m: 0.38
+  road_wheels:
+    count: 5
+    positions_m: [-1.334, -0.667, 0.0, 0.667, 1.334]
+)";
+  const auto load = [](const std::string& text) {
+    Vehicle v;
+    io::YamlReader::from_string(text, "v.yaml").read(v);
+    return v;
+  };
+  EXPECT_FALSE(load(base).track.running_gear.has_value());  // optional: existing files stay valid
+  const Vehicle ok = load(base + "  running_gear:\n    sprocket: rear\n    shoe_pitch_m: 0.154\n    pretension_N: 5000\n");
+  ASSERT_TRUE(ok.track.running_gear.has_value());
+  EXPECT_EQ(ok.track.running_gear->sprocket, SprocketPosition::Rear);
+  const auto expect_field = [&](const std::string& extra, const std::string& field) {
+    try {
+      load(base + extra);
+      ADD_FAILURE() << field;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.file(), "v.yaml");
+      EXPECT_EQ(e.field(), field) << e.what();
+    }
+  };
+  expect_field("  running_gear:\n    shoe_pitch_m: 0.154\n", "track.running_gear.sprocket");
+  expect_field("  running_gear:\n    sprocket: middle\n    shoe_pitch_m: 0.154\n", "track.running_gear.sprocket");
+  expect_field("  running_gear:\n    sprocket: front\n", "track.running_gear.shoe_pitch_m");
+  expect_field("  running_gear:\n    sprocket: front\n    shoe_pitch_m: 0.8\n", "track.running_gear.shoe_pitch_m");
+  expect_field("  running_gear:\n    sprocket: front\n    shoe_pitch_m: 0.154\n    pretension_N: -1\n",
+               "track.running_gear.pretension_N");
+}
