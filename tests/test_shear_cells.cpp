@@ -671,3 +671,97 @@ track:
   expect_field("  running_gear:\n    sprocket: front\n    shoe_pitch_m: 0.154\n    pretension_N: -1\n",
                "track.running_gear.pretension_N");
 }
+
+// ---------------------------------------------------------------------------------------------------
+// On the planar model (dynamics::PlanarModel through dynamics::simulate), the bundled M113.
+
+#include "trackdyn/driveline/prescribed.hpp"
+#include "trackdyn/dynamics/simulation.hpp"
+
+namespace {
+
+Vehicle m113() { return load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/m113.yaml"); }
+Terrain m113_ground() { return load_terrain(TRACKDYN_EXAMPLES_DIR "/terrain/m113_hard_ground.yaml"); }
+
+dynamics::PlanarVehicle planar(const Vehicle& v, const std::optional<ShearCellsParams>& p, dynamics::Slope slope = {},
+                               dynamics::LoadTransfer lt = dynamics::LoadTransfer::QuasiStatic) {
+  dynamics::ContactFactory factory;
+  if (p) factory = [&v, p](const TrackModuleParams& g) { return make_shear_cells_contact(g, v, *p); };
+  return dynamics::make_planar_vehicle(v, m113_ground(), slope, lt, FrictionLaw::LinearSaturated, 0.01, {}, factory);
+}
+
+driveline::PrescribedSpeedsDrive belts(driveline::Schedule left, driveline::Schedule right) {
+  driveline::PrescribedSpeedsParams p;
+  p.left_belt_speed_mps = std::move(left);
+  p.right_belt_speed_mps = std::move(right);
+  return driveline::PrescribedSpeedsDrive(p, 0.249);
+}
+
+driveline::Schedule ramp_to(double v, double t1) {
+  driveline::Schedule s;
+  s.type = driveline::ScheduleType::Ramp;
+  s.t0_s = 0.0;
+  s.t1_s = t1;
+  s.from = 0.0;
+  s.to = v;
+  return s;
+}
+
+}  // namespace
+
+TEST(ShearCellsPlanar, ParkedOnTwentyDegreeSlopeWithBeltsHeld) {
+  const Vehicle v = m113();
+  dynamics::Slope slope;
+  slope.angle_deg = 20.0;
+  const auto drive = belts(driveline::Schedule::constant(0.0), driveline::Schedule::constant(0.0));
+  dynamics::SimulationOptions o;
+  o.duration_s = 65.0;
+  o.output_interval_s = 0.5;
+  auto position_at = [&](const dynamics::PlanarVehicle& m, double& x5, double& x65) {
+    const auto r = dynamics::simulate(m, drive, o, [&](const dynamics::Sample& s) {
+      if (std::abs(s.t - 5.0) < 1e-9) x5 = std::hypot(s.hull.x_m, s.hull.y_m);
+    });
+    x65 = std::hypot(r.final_hull.x_m, r.final_hull.y_m);
+    return r;
+  };
+  double x5 = -1, x65 = -1;
+  const auto r = position_at(planar(v, ShearCellsParams{}, slope), x5, x65);
+  ASSERT_EQ(r.status, dynamics::SimStatus::Completed) << r.message;
+  std::printf("shear_cells on 20 deg: settled %.4f m by 5 s, moved %.3g m from 5 s to 65 s, %ld steps\n", x5,
+              x65 - x5, r.steps);
+  EXPECT_LT(std::abs(x65 - x5), 1e-3);
+  EXPECT_LT(x5, 0.1);
+  double y5 = -1, y65 = -1;
+  const auto rm = position_at(planar(v, std::nullopt, slope), y5, y65);
+  std::printf("track_module on 20 deg: %.4f m by 5 s, %.3f m by 65 s\n", y5, y65);
+  EXPECT_GT(y65 - y5, 0.1);  // the velocity-regularised module creeps
+}
+
+TEST(ShearCellsPlanar, M113SteadyTurnAllContactModels) {
+  const Vehicle v = m113();
+  const double r_s = 0.249, w_in = 1.872, w_out = 12.875;
+  const auto drive = belts(ramp_to(w_in * r_s, 2.0), ramp_to(w_out * r_s, 2.0));  // left inner: turning left
+  dynamics::SimulationOptions o;
+  o.duration_s = 30.0;
+  o.output_interval_s = 0.0;
+  struct Row {
+    std::string name;
+    dynamics::SimulationResult r;
+  };
+  std::vector<Row> rows;
+  rows.push_back({"track_module", dynamics::simulate(planar(v, std::nullopt), drive, o)});
+  ShearCellsParams p;
+  rows.push_back({"shear_cells K=0.02", dynamics::simulate(planar(v, p), drive, o)});
+  p.shear_modulus_m = 0.005;
+  rows.push_back({"shear_cells K=0.005", dynamics::simulate(planar(v, p), drive, o)});
+  p.shear_modulus_m = 0.02;
+  p.formulation = ShearFormulation::Classic;
+  rows.push_back({"shear_cells classic K=0.02", dynamics::simulate(planar(v, p), drive, o)});
+  for (const auto& row : rows) {
+    const auto& h = row.r.final_hull;
+    const double speed = std::hypot(h.u_mps, h.v_mps);
+    std::printf("%-28s %-10s R %.3f m  r %.4f rad/s  V %.3f m/s  steps %ld\n", row.name.c_str(),
+                dynamics::to_string(row.r.status), speed / h.yaw_rate_radps, h.yaw_rate_radps, speed, row.r.steps);
+    EXPECT_EQ(row.r.status, dynamics::SimStatus::Completed) << row.name << ": " << row.r.message;
+  }
+}

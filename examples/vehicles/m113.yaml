@@ -1,0 +1,37 @@
+# M113 armoured personnel carrier after Project Chrono's public M113 model (github.com/projectchrono/chrono,
+# src/chrono_models/vehicle/m113/): used by the shear_cells contact model scenarios (docs/shear_cells.md).
+name: M113 (Project Chrono model)
+source: >-
+  Project Chrono M113 model: total mass 11343 kg of the assembled vehicle; hull yaw inertia 28805.57 kg m^2
+  (M113_Chassis.cpp); road wheels at x = -0.655, -1.322, -1.989, -2.656, -3.322 m behind the front
+  sprocket (M113_TrackAssemblySinglePin.cpp: 0.667 m spacing, front sprocket, rear idler at -3.95 m);
+  shoe pitch 0.154 m, pad bottom 0.19 m plus two side pads reaching 0.19 m either side: ~0.38 m width,
+  pad-ground friction 0.8 (M113_TrackShoeSinglePin.cpp); sprocket with 10 teeth: pitch radius
+  0.154 / (2 sin 18 deg) = 0.249 m (M113_SprocketSinglePin.cpp); track centre distance 2.159 m.
+  ESTIMATED from those locations (not given as such): CoG 0.99 m above the ground (chassis COM 0.406 m
+  above the chassis frame, road-wheel centres 0.215 m below it, wheel radius 0.305 m, shoe 0.06 m) and
+  centred over the road wheels (the Chrono COM is 0.02 m from the wheel-span middle); free-span angles
+  25 deg (sprocket to first wheel) and 15 deg (last wheel to idler). ASSUMED: contact length = wheel span +
+  one shoe pitch (2.822 m), pretension 10 kN.
+mass_kg: 11343
+yaw_radius_of_gyration_m: 1.5936   # sqrt(28805.57 / 11343)
+cog:
+  x_m: 0.0
+  y_m: 0.0
+  height_m: 0.99                   # estimated, see source
+track:
+  contact_length_m: 2.822          # 4 x 0.667 + 0.154 (assumed)
+  gauge_m: 2.159
+  sprocket_radius_m: 0.249
+  shoe_width_m: 0.38
+  front_track_angle_deg: 25        # estimated
+  rear_track_angle_deg: 15         # estimated
+  road_wheels:
+    count: 5
+    positions_m: [-1.334, -0.667, 0.0, 0.667, 1.334]
+  running_gear:
+    sprocket: front
+    shoe_pitch_m: 0.154
+    pretension_N: 10000            # assumed
+driveline:
+  steering: regenerative
