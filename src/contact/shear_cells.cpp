@@ -185,35 +185,33 @@ LoadStatus ShearCellsContact::wheel_loads(const TrackLoad& load, std::span<doubl
   return status;
 }
 
-template <bool Classic, bool PerWheel>
-TrackForces ShearCellsContact::run(const TrackKinematics& k, const double* N, std::span<const double> s,
-                                   std::span<double> ds, WheelForce* wheels) const {
+// One pass over the cells: state derivatives and, per road wheel, the sums of the stress utilisation
+// u over its cells (sx = sum u_x, sy = sum u_y, sm = sum (mu_T x u_y - mu_L y u_x) / mu...). The
+// forces are linear in the wheel loads: F_x = -mu_L sum_w p_w A sx_w with p_w = N_w / A_w.
+template <bool Classic>
+void ShearCellsContact::sweep(const TrackKinematics& k, std::span<const double> s, std::span<double> ds, double* sx,
+                              double* sy, double* sm) const {
   const double K = params_.shear_modulus_m, invK = 1.0 / K;
   const double mu_l = geom_.mu_longitudinal, mu_t = geom_.mu_lateral;
   const double vt = k.belt_speed_mps, w = k.yaw_rate_radps;
   const double half = 0.5 * geom_.contact_length_m;
-  const double a = std::abs(vt) / dx_;       // transport rate |c| / dx
+  const double a = std::abs(vt) / dx_;  // transport rate |c| / dx
   const double Td = damping_time_s_;
-  const bool forward = vt >= 0.0;            // material enters at the front (x = +L/2)
+  const bool forward = vt >= 0.0;       // material enters at the front (x = +L/2)
   const double inv_vt = 1.0 / std::max(std::abs(vt), kMinBeltSpeed);
   const std::size_t nw = geom_.wheel_x_m.size();
-  if constexpr (PerWheel)
-    for (std::size_t q = 0; q < nw; ++q) {
-      const double xq = geom_.wheel_x_m[q];
-      wheels[q] = WheelForce{xq, N[q], 0.0, 0.0, k.vx_mps - vt, k.vy_mps + w * xq};
-    }
-  double fx = 0.0, fy = 0.0, m = 0.0;
+  std::fill(sx, sx + nw, 0.0);
+  std::fill(sy, sy + nw, 0.0);
+  std::fill(sm, sm + nw, 0.0);
   for (std::size_t ix = 0; ix < nx_; ++ix) {
     const int wh = column_wheel_[ix];
-    const double p = wh >= 0 ? N[wh] * inv_wheel_area_[static_cast<std::size_t>(wh)] : 0.0;
     const double x = xc_[ix];
     const double vsy = k.vy_mps + w * x;
-    const double cx = mu_l * p * area_, cy = mu_t * p * area_;  // force per unit utilisation
-    double colx = 0.0, coly = 0.0, colm = 0.0;
+    double colx = 0.0, coly = 0.0, colyx = 0.0;
     for (std::size_t iy = 0; iy < ny_; ++iy) {
       const double y = yc_[iy];
       const double vsx = k.vx_mps - w * y - vt;
-      double ux, uy;  // utilisation, force = -(cx ux, cy uy)
+      double ux, uy;
       if constexpr (Classic) {
         const double d = forward ? half - x : x + half;  // distance from the entering edge
         const double t = d * inv_vt;
@@ -247,25 +245,61 @@ TrackForces ShearCellsContact::run(const TrackKinematics& k, const double* N, st
           uy *= inv;
         }
       }
-      const double fcx = -cx * ux, fcy = -cy * uy;
-      colx += fcx;
-      coly += fcy;
-      colm += -y * fcx;
+      colx += ux;
+      coly += uy;
+      colyx += y * ux;
     }
-    fx += colx;
-    fy += coly;
-    m += x * coly + colm;
-    if constexpr (PerWheel)
-      if (wh >= 0) {
-        wheels[wh].fx_N += colx;
-        wheels[wh].fy_N += coly;
-      }
+    if (wh >= 0) {
+      sx[wh] += colx;
+      sy[wh] += coly;
+      sm[wh] += mu_t * x * coly - mu_l * colyx;  // moment about C per unit (-p A): x F_y - y F_x
+    }
+  }
+}
+
+TrackForces ShearCellsContact::evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
+                                        std::span<double> dxdt, WheelForce* wheels) const {
+  const std::size_t n = geom_.wheel_x_m.size();
+  const bool classic = params_.formulation == ShearFormulation::Classic;
+  if (!classic && (x.size() != 2 * cell_count() || dxdt.size() != 2 * cell_count()))
+    throw ConfigError({}, "x", fmt::format("expected {} shear states, got {} (derivatives {})", 2 * cell_count(),
+                                           x.size(), dxdt.size()));
+  // Stack buffers (no heap allocation): wheel loads and the per-wheel utilisation sums.
+  std::array<double, kMaxRoadWheels> Nb, sxb, syb, smb;  // NOLINT: written before any read
+  double *N = Nb.data(), *sx = sxb.data(), *sy = syb.data(), *sm = smb.data();
+  if (classic)
+    sweep<true>(k, x, dxdt, sx, sy, sm);
+  else
+    sweep<false>(k, x, dxdt, sx, sy, sm);
+  const double mu_l = geom_.mu_longitudinal, mu_t = geom_.mu_lateral;
+  auto forces = [&](double& fx, double& fy, double& m) {
+    fx = fy = m = 0.0;
+    for (std::size_t q = 0; q < n; ++q) {
+      const double pa = N[q] * inv_wheel_area_[q] * area_;  // p A of one cell
+      fx -= mu_l * pa * sx[q];
+      fy -= mu_t * pa * sy[q];
+      m -= pa * sm[q];
+    }
+  };
+  // The track tension that moves load off the end wheels is this track's own longitudinal force: a
+  // fixed point solved here on the per-wheel sums (a few O(n) passes), starting from the hull's value.
+  double fx = 0.0, fy = 0.0, m = 0.0;
+  double tension = std::isfinite(load.tension_force_N) ? load.tension_force_N : 0.0;
+  LoadStatus status = LoadStatus::Linear;
+  const bool tension_matters = geom_.front_track_angle_rad > 0.0 || geom_.rear_track_angle_rad > 0.0;
+  for (int it = 0; it < 50; ++it) {
+    status = wheel_loads({load.normal_load_N, load.load_centre_x_m, tension}, std::span<double>(N, n));
+    forces(fx, fy, m);
+    if (!tension_matters || std::abs(fx - tension) <= 1e-12 * (std::abs(load.normal_load_N) + 1.0)) break;
+    tension = fx;
   }
   TrackForces f;
   f.longitudinal_N = fx;
   f.lateral_N = fy;
   f.moment_Nm = m;
   f.drive_torque_Nm = fx * geom_.drive_wheel_radius_m;
+  f.load_status = status;
+  const double w = k.yaw_rate_radps, vt = k.belt_speed_mps;
   if (std::abs(w) < kPoleYawRate) {
     f.spin_pole_at_infinity = true;
   } else {
@@ -273,30 +307,16 @@ TrackForces ShearCellsContact::run(const TrackKinematics& k, const double* N, st
     f.spin_pole_x_m = -k.vy_mps / w;
     f.spin_pole_y_m = (k.vx_mps - vt) / w;
   }
-  return f;
-}
-
-TrackForces ShearCellsContact::evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
-                                        std::span<double> dxdt, WheelForce* wheels) const {
-  const std::size_t n = geom_.wheel_x_m.size();
-  std::array<double, kMaxRoadWheels> buffer;  // NOLINT: written by wheel_loads() before any read
-  const std::span<double> N(buffer.data(), n);
-  const LoadStatus status = wheel_loads(load, N);
-  const bool classic = params_.formulation == ShearFormulation::Classic;
-  if (!classic && (x.size() != 2 * cell_count() || dxdt.size() != 2 * cell_count()))
-    throw ConfigError({}, "x", fmt::format("expected {} shear states, got {} (derivatives {})", 2 * cell_count(),
-                                           x.size(), dxdt.size()));
-  TrackForces f;
-  if (classic)
-    f = wheels ? run<true, true>(k, N.data(), x, dxdt, wheels) : run<true, false>(k, N.data(), x, dxdt, wheels);
-  else
-    f = wheels ? run<false, true>(k, N.data(), x, dxdt, wheels) : run<false, false>(k, N.data(), x, dxdt, wheels);
-  f.load_status = status;
   // Load moved off the end wheels by the span tensions (before any lift-off clamp).
-  const auto [Tf, Tr] = span_tensions(load.tension_force_N);
+  const auto [Tf, Tr] = span_tensions(tension);
   f.wheel_lift_N = load.normal_load_N > 0.0
                        ? Tf * std::sin(geom_.front_track_angle_rad) + Tr * std::sin(geom_.rear_track_angle_rad)
                        : 0.0;
+  if (wheels)
+    for (std::size_t q = 0; q < n; ++q) {
+      const double xq = geom_.wheel_x_m[q], pa = N[q] * inv_wheel_area_[q] * area_;
+      wheels[q] = WheelForce{xq, N[q], -mu_l * pa * sx[q], -mu_t * pa * sy[q], k.vx_mps - vt, k.vy_mps + w * xq};
+    }
   return f;
 }
 
@@ -304,13 +324,15 @@ void ShearCellsContact::cells(const TrackKinematics& k, const TrackLoad& load, s
                               std::span<CellDiagnostics> out) const {
   if (out.size() != cell_count())
     throw ConfigError({}, "out", fmt::format("expected {} cells, got {}", cell_count(), out.size()));
-  std::vector<double> N(geom_.wheel_x_m.size());
-  wheel_loads(load, N);
   const bool classic = params_.formulation == ShearFormulation::Classic;
   if (!classic && x.size() != 2 * cell_count())
     throw ConfigError({}, "x", fmt::format("expected {} shear states, got {}", 2 * cell_count(), x.size()));
   std::vector<double> ds(classic ? 0 : x.size());
-  if (!classic) evaluate(k, load, x, ds);  // the state rates enter the damping term
+  // State rates (they enter the damping term) and the track force that sets the span tensions.
+  const TrackForces f = evaluate(k, load, x, ds);
+  const bool tension_matters = geom_.front_track_angle_rad > 0.0 || geom_.rear_track_angle_rad > 0.0;
+  std::vector<double> N(geom_.wheel_x_m.size());
+  wheel_loads({load.normal_load_N, load.load_centre_x_m, tension_matters ? f.longitudinal_N : load.tension_force_N}, N);
   const double K = params_.shear_modulus_m;
   const double vt = k.belt_speed_mps, w = k.yaw_rate_radps, half = 0.5 * geom_.contact_length_m;
   for (std::size_t iy = 0; iy < ny_; ++iy)

@@ -132,9 +132,9 @@ class ShearCellsContact final : public ContactModel {
   double stiffness_rate(const TrackKinematics& k) const;
 
  private:
-  template <bool Classic, bool PerWheel>
-  TrackForces run(const TrackKinematics& k, const double* N, std::span<const double> x, std::span<double> dxdt,
-                  WheelForce* wheels) const;
+  template <bool Classic>
+  void sweep(const TrackKinematics& k, std::span<const double> x, std::span<double> dxdt, double* sx, double* sy,
+             double* sm) const;
 
   TrackModuleParams geom_;
   TrackModuleParams base_;  // geom_ without the wheel-lift angles (the tension model is this model's own)
