@@ -68,7 +68,8 @@ static void BM_StepSteer10s(benchmark::State& state) {
   ShearCellsParams p;
   p.cells_along = 1;
   p.cells_across = 4;
-  const auto model = planar(v, p, dynamics::LoadTransfer::QuasiStatic);
+  const auto lt = state.range(1) ? dynamics::LoadTransfer::QuasiStatic : dynamics::LoadTransfer::None;
+  const auto model = planar(v, p, lt);
   const double V = static_cast<double>(state.range(0));
   // Belt-speed step sized for ~3 m/s^2 kinematic lateral acceleration: dV = a B / V on the two belts.
   const double dV = 0.5 * 3.0 * v.track.gauge_m / V;
@@ -87,7 +88,8 @@ static void BM_StepSteer10s(benchmark::State& state) {
   state.counters["rhs"] = static_cast<double>(res.rhs_evaluations);
   if (res.status != dynamics::SimStatus::Completed) state.SkipWithError(res.message.c_str());
 }
-BENCHMARK(BM_StepSteer10s)->Arg(5)->Arg(10)->Arg(15)->Unit(benchmark::kMillisecond);
+// Second argument: 1 = quasi-static load transfer (about five contact passes per derivative), 0 = none.
+BENCHMARK(BM_StepSteer10s)->ArgsProduct({{5, 10, 15}, {1, 0}})->Unit(benchmark::kMillisecond);
 
 // The M113 10 s run: 5 s straight at 12.875 rad/s on both sprockets, then 5 s with the inner (left)
 // sprocket at 1.872 rad/s. Bundled M113 grid: 18 shoes x 2 cells (1 along x 2 across, the default).
@@ -95,7 +97,8 @@ static void BM_M113StraightThenTurn10s(benchmark::State& state) {
   const Vehicle v = m113();
   ShearCellsParams p;
   p.cells_along = static_cast<int>(state.range(0));
-  const auto model = planar(v, p, dynamics::LoadTransfer::QuasiStatic);
+  const auto lt = state.range(1) ? dynamics::LoadTransfer::QuasiStatic : dynamics::LoadTransfer::None;
+  const auto model = planar(v, p, lt);
   const double r = 0.249;
   const auto drive = belts(step(12.875 * r, 1.872 * r, 5.0), driveline::Schedule::constant(12.875 * r));
   dynamics::SimulationOptions o;
@@ -112,4 +115,4 @@ static void BM_M113StraightThenTurn10s(benchmark::State& state) {
   state.counters["rhs"] = static_cast<double>(res.rhs_evaluations);
   if (res.status != dynamics::SimStatus::Completed) state.SkipWithError(res.message.c_str());
 }
-BENCHMARK(BM_M113StraightThenTurn10s)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_M113StraightThenTurn10s)->ArgsProduct({{1, 2}, {1, 0}})->Unit(benchmark::kMillisecond);
