@@ -622,7 +622,7 @@ TEST(ShearCells, BadParametersAreConfigErrors) {
     make_shear_cells_contact(g, v, params(0.0, 1, 1));
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "shear_cells.shear_modulus_m");
+    EXPECT_EQ(e.field(), "contact.shear_cells.shear_modulus_m");
   }
   v.track.running_gear->shoe_pitch_m = 0.9;
   try {
@@ -764,4 +764,105 @@ TEST(ShearCellsPlanar, M113SteadyTurnAllContactModels) {
                 dynamics::to_string(row.r.status), speed / h.yaw_rate_radps, h.yaw_rate_radps, speed, row.r.steps);
     EXPECT_EQ(row.r.status, dynamics::SimStatus::Completed) << row.name << ": " << row.r.message;
   }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The bundled scenarios (contact: shear_cells, registry), run through the one integrator layer.
+
+#include "trackdyn/analysis/registry.hpp"
+
+namespace {
+
+struct ScenarioRun {
+  sim::SimulationResult result;
+  std::vector<double> final_outputs;
+  double max_force_jump_N = 0.0;  // largest change of a track force between 10 ms samples
+  std::shared_ptr<const sim::Model> model;
+  double output(const std::string& name) const {
+    const auto i = find_variable(model->output_variables(), name);
+    EXPECT_TRUE(i.has_value()) << name;
+    return i ? final_outputs[*i] : std::nan("");
+  }
+};
+
+ScenarioRun run_scenario(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  const auto prepared = analysis::prepare_scenario(TRACKDYN_EXAMPLES_DIR "/scenarios/" + name, overrides);
+  ScenarioRun r;
+  r.model = prepared.model;
+  const VariableList& outs = r.model->output_variables();
+  std::vector<std::size_t> forces;
+  for (std::size_t i = 0; i < outs.size(); ++i)
+    if (outs[i].unit == "N" && outs[i].name.find("force") != std::string::npos) forces.push_back(i);
+  std::vector<double> previous;
+  r.result = sim::simulate(*r.model, prepared.options(), [&](const sim::Sample& sample) {
+    const std::span<const double> y = sample.y;
+    // (the planar model reports "not applicable" as NaN for the spin pole at infinity and for the
+    // engine torque of a prescribed-speeds drive)
+    for (std::size_t i = 0; i < y.size(); ++i)
+      if (outs[i].name.find("spin_pole") == std::string::npos && outs[i].name != "engine_torque_Nm") {
+        EXPECT_TRUE(std::isfinite(y[i])) << outs[i].name << " at " << sample.t;
+      }
+    if (!previous.empty())
+      for (std::size_t i : forces) r.max_force_jump_N = std::max(r.max_force_jump_N, std::abs(y[i] - previous[i]));
+    previous.assign(y.begin(), y.end());
+    r.final_outputs = previous;
+  });
+  return r;
+}
+
+}  // namespace
+
+TEST(ShearCellsScenarios, BundledManoeuvresRunSmoothly) {
+  const double W = 11343 * kG, muW = 0.8 * W;
+  // Ramped inputs: no track force changes by more than a tenth of mu W between 10 ms samples; when
+  // braking (belts decelerating at a = 16.7 m/s^2) the friction builds up over the time the contact
+  // needs to slide K, sqrt(2 K / a) = 50 ms, so up to a quarter of mu W per sample.
+  for (const auto& [name, bound] : std::vector<std::pair<const char*, double>>{
+           {"shear_cells_pivot_from_rest.yaml", 0.1},
+           {"shear_cells_one_track_held.yaml", 0.1},
+           {"shear_cells_start_from_standstill.yaml", 0.1},
+           {"shear_cells_braking_to_stop.yaml", 0.25},
+           {"shear_cells_lane_change.yaml", 0.1}}) {
+    const ScenarioRun r = run_scenario(name);
+    EXPECT_EQ(r.result.status, sim::Status::Completed) << name << ": " << r.result.message;
+    EXPECT_LT(r.max_force_jump_N, bound * muW) << name;
+  }
+  // Step inputs (step steer): the transient damping term answers a belt-speed step with a force step
+  // (bounded by the friction limit); the runs complete with finite outputs.
+  for (const char* name : {"shear_cells_step_steer_5mps.yaml", "shear_cells_step_steer_10mps.yaml",
+                           "shear_cells_step_steer_15mps.yaml"}) {
+    const ScenarioRun r = run_scenario(name);
+    EXPECT_EQ(r.result.status, sim::Status::Completed) << name << ": " << r.result.message;
+    EXPECT_LE(r.max_force_jump_N, muW) << name;
+  }
+  {
+    const ScenarioRun r = run_scenario("shear_cells_pivot_from_rest.yaml");
+    EXPECT_GT(r.output("yaw_rate_radps"), 0.1);
+    EXPECT_LT(std::abs(r.output("speed_mps")), 0.05);
+  }
+  {
+    const ScenarioRun r = run_scenario("shear_cells_braking_to_stop.yaml");
+    EXPECT_LT(std::abs(r.output("u_mps")), 1e-3);  // at rest, no creep
+    // 1 s at 5 m/s, then the belts slow over 0.3 s: the skid is v^2 / (2 mu g) plus at most the
+    // distance the belts still cover while slowing (0.75 m) when friction saturates at once.
+    const double x = r.output("x_m"), skid = 5.0 * 5.0 / (2 * 0.8 * kG);
+    EXPECT_GT(x, 5.0 + skid - 0.05);
+    EXPECT_LT(x, 5.0 + skid + 0.75);
+  }
+  {
+    // Steady yaw rate of the step steer near the kinematic value dV / (B/2) ... less, from track slip.
+    const ScenarioRun r = run_scenario("shear_cells_step_steer_10mps.yaml");
+    const double kinematic = 2 * 0.32385 / 2.159;
+    EXPECT_GT(r.output("yaw_rate_radps"), 0.5 * kinematic);
+    EXPECT_LT(r.output("yaw_rate_radps"), kinematic);
+  }
+}
+
+TEST(ShearCellsScenarios, ParkedOnTwentyDegreesHoldsWhereTheTrackModuleCreeps) {
+  const ScenarioRun r = run_scenario("shear_cells_parked_slope_20deg.yaml");
+  ASSERT_EQ(r.result.status, sim::Status::Completed) << r.result.message;
+  const double settled = std::hypot(r.output("x_m"), r.output("y_m"));
+  EXPECT_LT(settled, 0.05);  // took up the load within a few K
+  const ScenarioRun m = run_scenario("shear_cells_parked_slope_20deg.yaml", {"contact.model=track_module"});
+  EXPECT_GT(std::hypot(m.output("x_m"), m.output("y_m")), 10 * settled);
 }

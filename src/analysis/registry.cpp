@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "trackdyn/contact/bristle.hpp"
+#include "trackdyn/contact/shear_cells.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/io/param_block.hpp"
 #include "trackdyn/io/yaml.hpp"
@@ -44,6 +45,11 @@ const std::vector<ContactEntry>& contact_models() {
           "bristle", "track module with LuGre bristle friction per road wheel: holds a parked vehicle without creep",
           [](const contact::TrackModuleParams& g, const Vehicle&, const contact::BristleParams& p) {
             return std::make_shared<contact::BristleContact>(g, p);
+          }),
+      contact_entry<contact::ShearCellsParams>(
+          "shear_cells", "Janosi-Hanamoto shear states on track-shoe cells, transported along the patch: valid at zero belt speed",
+          [](const contact::TrackModuleParams& g, const Vehicle& v, const contact::ShearCellsParams& p) {
+            return contact::make_shear_cells_contact(g, v, p);
           }),
   };
   return list;

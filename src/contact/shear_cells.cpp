@@ -436,7 +436,7 @@ std::shared_ptr<const ContactModel> make_shear_cells_contact(const TrackModulePa
     return std::make_shared<const ShearCellsContact>(geometry, layout, params);
   } catch (const ConfigError& e) {
     const std::string& f = e.field();
-    std::string mapped = "shear_cells." + f;
+    std::string mapped = "contact.shear_cells." + f;
     if (f == "shoe_pitch_m" || f == "pretension_N" || f == "sprocket")
       mapped = "vehicle.track.running_gear." + f;
     else if (f == "shoe_width_m")
