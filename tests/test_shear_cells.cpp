@@ -866,3 +866,27 @@ TEST(ShearCellsScenarios, ParkedOnTwentyDegreesHoldsWhereTheTrackModuleCreeps) {
   const ScenarioRun m = run_scenario("shear_cells_parked_slope_20deg.yaml", {"contact.model=track_module"});
   EXPECT_GT(std::hypot(m.output("x_m"), m.output("y_m")), 10 * settled);
 }
+
+TEST(ShearCellsScenarios, M113SteadyTurnFromEveryContactModel) {
+  // Kinematic (no-slip) values of the sprocket speeds: R' = (B/2)(Vo + Vi)/(Vo - Vi), r' = (Vo - Vi)/B.
+  const double Vi = 1.872 * 0.249, Vo = 12.875 * 0.249, B = 2.159;
+  const double R_kin = 0.5 * B * (Vo + Vi) / (Vo - Vi), r_kin = (Vo - Vi) / B;
+  std::printf("| contact model | radius (m) | yaw rate (rad/s) | speed (m/s) |\n|---|---|---|---|\n");
+  std::printf("| kinematic (no slip) | %.3f | %.4f | %.3f |\n", R_kin, r_kin, 0.5 * (Vo + Vi));
+  for (const auto& [label, overrides] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"track_module", {"contact.model=track_module"}},
+           {"bristle", {"contact.model=bristle"}},
+           {"shear_cells (K = 0.02 m)", {}},
+           {"shear_cells (K = 0.005 m)", {"contact.shear_cells.shear_modulus_m=0.005"}},
+           {"shear_cells classic (K = 0.02 m)", {"contact.shear_cells.formulation=classic"}}}) {
+    const ScenarioRun r = run_scenario("m113_steady_turn.yaml", overrides);
+    ASSERT_EQ(r.result.status, sim::Status::Completed) << label << ": " << r.result.message;
+    const double w = r.output("yaw_rate_radps"), V = r.output("speed_mps");
+    std::printf("| %s | %.3f | %.4f | %.3f |\n", label.c_str(), V / w, w, V);
+    // Skid steering on firm ground: the actual radius exceeds the kinematic one (track slip), the
+    // yaw rate is below the kinematic value (Wong & Chiang 2001; seed 001's RMCS method).
+    EXPECT_GT(V / w, R_kin) << label;
+    EXPECT_LT(w, r_kin) << label;
+    EXPECT_GT(w, 0.5 * r_kin) << label;
+  }
+}
