@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
+#include <new>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -19,6 +21,21 @@
 
 using namespace trackdyn;
 using namespace trackdyn::contact;
+
+// Counts heap allocations (replaces the global operator new for this test program) so that a test can
+// check that contact evaluation allocates nothing. (GCC 12 warns that free() does not match new once the
+// replacement is inlined into std::allocator; it is the matching malloc, so the warning is off here.)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+namespace {
+thread_local long g_allocations = 0;
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -577,6 +594,28 @@ TEST(ShearCells, OneTrackHeldStartFromStandstillAndBrakingToAStop) {
     ASSERT_TRUE(all_finite(s));
     EXPECT_LT(std::abs(s[0] - x4), 1e-3) << "creep after the stop";
     EXPECT_LT(std::abs(s[3]), 1e-4);
+  }
+}
+
+TEST(ShearCells, EvaluateDoesNotAllocate) {
+  TrackModuleParams g = m113_geometry();
+  g.front_track_angle_rad = 25 * kDeg;  // with the tension fixed point
+  ShearCellsLayout lay = layout(0.154, 0.38);
+  lay.pretension_N = 10000.0;
+  for (auto f : {ShearFormulation::Transport, ShearFormulation::Classic}) {
+    const ShearCellsContact c(g, lay, params(0.02, 2, 2, f));
+    std::vector<double> x(c.state_size(), 0.1), dx(c.state_size());
+    std::vector<WheelForce> wheels(g.wheel_x_m.size());
+    const TrackKinematics k{3.0, 0.1, 0.3, 3.2};
+    const TrackLoad load{55000.0, 0.1, 5000.0};
+    const long before = g_allocations;
+    const TrackForces a = c.evaluate(k, load, x, dx);
+    const TrackForces b = c.evaluate(k, load, x, dx, wheels.data());
+    EXPECT_EQ(g_allocations, before);
+    EXPECT_EQ(a.longitudinal_N, b.longitudinal_N);
+    double sum = 0.0;
+    for (const auto& w : wheels) sum += w.fx_N;
+    EXPECT_NEAR(sum, a.longitudinal_N, 1e-9 * load.normal_load_N);
   }
 }
 
