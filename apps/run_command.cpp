@@ -151,6 +151,22 @@ int run_scenario(const RunOptions& o) {
   const auto& outputs = model.output_variables();
   std::vector<bool> is_mode;
   for (const auto& v : outputs) is_mode.push_back(v.unit == "mode");
+  if (!prep.impossible.empty()) {
+    // A physical status, not bad input (e.g. no stationary circle for the calibration): the summary says
+    // why, and nothing is simulated.
+    nlohmann::json j = nlohmann::json::parse(prep.inputs_json);
+    j["command"] = "trackdyn run";
+    j["scenario_file"] = o.scenario;
+    j["status"] = "impossible";
+    j["message"] = prep.impossible;
+    if (!o.out_dir.empty()) OutputDir(o.out_dir).write("summary.json", j.dump(2) + "\n");
+    if (!o.quiet)
+      fmt::print("trackdyn run: {}\n  status: impossible: {}\n", prep.setup.name.empty() ? o.scenario : prep.setup.name,
+                 prep.impossible);
+    else
+      fmt::print(stderr, "trackdyn: {}\n", prep.impossible);
+    return kImpossible;
+  }
   std::unique_ptr<OutputDir> out;
   std::unique_ptr<CsvStream> csv;
   if (!o.out_dir.empty()) {
@@ -238,9 +254,10 @@ int run_scenario(const RunOptions& o) {
   }
   if (!o.quiet && out) fmt::print("  wrote {}/timeseries.csv, summary.json{}\n", o.out_dir, o.plot ? " and PNG plots" : "");
   if (res.status == sim::Status::IntegratorFailed) {
-    fmt::print(stderr, "trackdyn: integrator failed: {}\n", res.message);
+    if (o.quiet) fmt::print(stderr, "trackdyn: integrator failed: {}\n", res.message);
     return kInternal;
   }
+  if (res.status == sim::Status::Unstable && o.quiet) fmt::print(stderr, "trackdyn: unstable: {}\n", res.message);
   return res.status == sim::Status::Completed ? kOk : kImpossible;
 }
 }  // namespace
@@ -298,6 +315,10 @@ struct StudyOptions {
 int run_timestep_study(const StudyOptions& o) {
   const auto steps = parse_values(o.steps, "--steps");
   auto prep = dynamics::prepare_run(o.scenario, o.sets);
+  if (!prep.calibration_failure.empty()) {
+    fmt::print("stationary calibration: {}\n", prep.calibration_failure);
+    return kImpossible;
+  }
   std::unique_ptr<OutputDir> out;
   if (!o.out_dir.empty()) out = std::make_unique<OutputDir>(o.out_dir);
   else if (o.plot) throw UsageError("--plot needs --out DIR");
@@ -345,11 +366,18 @@ int run_stationary(const std::string& scenario, const std::vector<std::string>& 
   fmt::print("stationary circle, brake locked (U = {:.4f}): {}\n", prep.calibration_value("speed_ratio"), prep.scenario.name);
   nlohmann::json c = nlohmann::json::object();
   for (const auto& [k, v] : prep.calibration) {
-    fmt::print("  {:<28} {:>14.6g}\n", k, v);
+    fmt::print("  {:<30} {:>14.6g}\n", k, v);
     c[k] = v;
   }
+  c["status"] = prep.calibration_status;
+  fmt::print("  {:<30} {:>14}\n", "status", prep.calibration_status);
+  if (!prep.calibration_failure.empty()) {
+    c["reason"] = prep.calibration_failure;
+    fmt::print("  {}\n", prep.calibration_failure);
+  }
   if (!out_dir.empty()) OutputDir(out_dir).write("stationary.json", nlohmann::json{{"scenario_file", scenario}, {"stationary", c}}.dump(2) + "\n");
-  return kOk;
+  // No circle (beyond the friction limit, ...) or an unstable one: computed and reported, exit 3.
+  return prep.calibration_status == "stable" ? kOk : kImpossible;
 }
 
 void add_study_commands(CLI::App& app, int& exit_code) {
