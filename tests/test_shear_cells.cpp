@@ -18,6 +18,7 @@
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/io/yaml.hpp"
+#include "trackdyn/steady/skid_steer.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::contact;
@@ -101,7 +102,7 @@ double closed_form_traction(double mu, double W, double K, double i, double L) {
 }
 
 // Forces at the steady state of the discretised transport for constant kinematics.
-TrackForces steady(const ShearCellsContact& c, const TrackKinematics& k, const TrackLoad& load) {
+TrackForces steady_forces(const ShearCellsContact& c, const TrackKinematics& k, const TrackLoad& load) {
   std::vector<double> x(c.state_size(), 0.0), dx(c.state_size(), 0.0);
   c.steady_state(k, x);
   return c.evaluate(k, load, x, dx);
@@ -227,7 +228,7 @@ TEST(ShearCells, TractionVsSlipMatchesClosedFormIntegral) {
     const TrackKinematics k{Vt * (1.0 - i), 0.0, 0.0, Vt};  // slip i = 1 - v / V_t
     const double expected = closed_form_traction(mu, W, K, i, L);
     // First-order upwind: within 1.5 % at 4 cells per shoe (dx = 4 cm), 0.2 % at 32, error falling ~1/dx.
-    const TrackForces f = steady(c, k, load), ff = steady(fine, k, load);
+    const TrackForces f = steady_forces(c, k, load), ff = steady_forces(fine, k, load);
     EXPECT_NEAR(f.longitudinal_N, expected, 1.5e-2 * expected) << "slip " << i;
     EXPECT_NEAR(ff.longitudinal_N, expected, 2e-3 * expected) << "slip " << i;
     EXPECT_LT(std::abs(ff.longitudinal_N - expected), 0.25 * std::abs(f.longitudinal_N - expected) + 1e-9 * W);
@@ -278,7 +279,7 @@ TEST(ShearCells, SmallKIsCoulombLikeTheTrackModule) {
     double previous = 1e300;
     for (double K : {1e-2, 1e-3, 1e-4, 1e-5}) {
       const ShearCellsContact c(g, lay, params(K, 1, 1, ShearFormulation::Transport, PressureSpread::UnderWheel));
-      const TrackForces f = steady(c, k, load);
+      const TrackForces f = steady_forces(c, k, load);
       const double err = std::abs(f.longitudinal_N - ref.longitudinal_N) + std::abs(f.lateral_N - ref.lateral_N) +
                          std::abs(f.moment_Nm - ref.moment_Nm) / g.contact_length_m;
       EXPECT_LE(err, previous + 1e-9 * load.normal_load_N) << "error must fall with K, K = " << K;
@@ -287,6 +288,26 @@ TEST(ShearCells, SmallKIsCoulombLikeTheTrackModule) {
         EXPECT_LT(err, 2e-3 * 0.8 * load.normal_load_N) << "vx " << k.vx_mps << " belt " << k.belt_speed_mps;
       }
     }
+  }
+}
+
+TEST(ShearCells, SmallKUniformPressureIsTheSteadyStateCoulombTrack) {
+  // Seed 001 / RMCS closed forms for one track with uniform load on its centre-line and Coulomb
+  // friction: X'(beta) = F / (mu W), M'(beta) = -M / (mu W L/2) with the spin pole at y = -beta L/2.
+  const double Ltot = 3.2, half = 0.5 * Ltot, mu = 0.8, W = 40000.0, w = 0.7;
+  const TrackLoad load{W, 0.0, 0.0};
+  const ShearCellsContact c(uniform_geometry(Ltot, mu), layout(), params(1e-4, 8, 1));
+  for (double beta : {-3.0, -1.0, -0.3, 0.3, 1.0, 3.0}) {
+    TrackKinematics k;
+    k.vx_mps = 4.0;
+    k.belt_speed_mps = k.vx_mps - w * (-beta * half);
+    k.yaw_rate_radps = w;
+    const TrackForces f = steady_forces(c, k, load);
+    EXPECT_NEAR(f.longitudinal_N / (mu * W), steady::track_force(beta), 5e-3) << "beta " << beta;
+    EXPECT_NEAR(f.moment_Nm / (mu * W * half), -steady::slew_moment(beta), 5e-3) << "beta " << beta;
+    // Coulomb: no net lateral force with the pole abeam the centre; the shear law's lag over a sliding
+    // distance ~K at the entering edge leaves a residue of order K / L.
+    EXPECT_NEAR(f.lateral_N / (mu * W), 0.0, 1e-3);
   }
 }
 
@@ -407,7 +428,7 @@ TEST(ShearCells, ForcesConvergeWithCellsPerShoe) {
   const std::vector<int> along = {2, 4, 8, 16, 32, 64};
   for (int n : along) {
     const ShearCellsContact c(g, layout(kAlignedPitch, 0.38), params(0.02, n, 2));
-    const TrackForces f = steady(c, k, load);
+    const TrackForces f = steady_forces(c, k, load);
     fx.push_back(f.longitudinal_N);
     fy.push_back(f.lateral_N);
     mz.push_back(f.moment_Nm);
