@@ -11,6 +11,7 @@
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/steady/charts.hpp"
 #include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/io/files.hpp"
 
 namespace trackdyn::cli {
 

@@ -11,6 +11,7 @@
 #include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/io/files.hpp"
 
 namespace {
 void add_schema_command(CLI::App& app) {

@@ -9,6 +9,7 @@
 #include "trackdyn/contact/shear_cells.hpp"
 #include "trackdyn/driveline/prescribed.hpp"
 #include "trackdyn/dynamics/simulation.hpp"
+#include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::contact;

@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;
 

@@ -8,6 +8,7 @@
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/io/csv_format.hpp"
 #include "trackdyn/sim/simulator.hpp"
+#include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;
 

@@ -11,6 +11,7 @@
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/io/files.hpp"
 
 namespace py = pybind11;
 using namespace trackdyn;

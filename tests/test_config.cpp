@@ -10,6 +10,7 @@
 #include "trackdyn/io/yaml.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;
 

@@ -10,6 +10,7 @@
 #include "trackdyn/dynamics/planar_model.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/sim/simulator.hpp"
+#include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;
 

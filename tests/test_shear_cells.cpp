@@ -15,6 +15,7 @@
 
 #include "trackdyn/contact/shear_cells.hpp"
 #include "trackdyn/contact/track_module.hpp"
+#include "trackdyn/io/files.hpp"
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/io/yaml.hpp"

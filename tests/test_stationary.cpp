@@ -11,6 +11,7 @@
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/dynamics/simulation.hpp"
 #include "trackdyn/dynamics/stationary.hpp"
+#include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::dynamics;

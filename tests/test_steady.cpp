@@ -8,6 +8,7 @@
 
 #include "trackdyn/steady/charts.hpp"
 #include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::steady;

@@ -9,6 +9,7 @@
 #include "trackdyn/driveline/prescribed.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::dynamics;

@@ -5,7 +5,6 @@
 #include <algorithm>
 
 #include "trackdyn/core/terrain.hpp"
-#include "trackdyn/io/yaml.hpp"
 
 namespace trackdyn {
 
@@ -59,13 +58,6 @@ void Vehicle::check(const schema::Context& ctx) const {
              fmt::format("expected the CoG between the tracks (|y| < {:g} m), got {:g}", 0.5 * track.gauge_m, cog.y_m));
 }
 
-Vehicle load_vehicle(const std::string& path, const std::vector<std::string>& overrides) {
-  return io::load_yaml_file<Vehicle>(path, overrides);
-}
-
-Terrain load_terrain(const std::string& path, const std::vector<std::string>& overrides) {
-  return io::load_yaml_file<Terrain>(path, overrides);
-}
 
 }  // namespace trackdyn
 

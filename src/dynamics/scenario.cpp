@@ -10,6 +10,7 @@
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/io/yaml.hpp"
 #include "trackdyn/dynamics/planar_model.hpp"
+#include "trackdyn/io/files.hpp"
 
 #include <nlohmann/json.hpp>
 

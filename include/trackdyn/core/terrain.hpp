@@ -35,8 +35,6 @@ struct Terrain {
   bool isotropic() const { return mu_lateral() == mu_longitudinal(); }
 };
 
-Terrain load_terrain(const std::string& path, const std::vector<std::string>& overrides = {});
-
 }  // namespace trackdyn
 
 namespace trackdyn {

@@ -165,6 +165,4 @@ struct Vehicle {
   double semi_track_m() const { return 0.5 * track.gauge_m; }            // RMCS C
 };
 
-Vehicle load_vehicle(const std::string& path, const std::vector<std::string>& overrides = {});
-
 }  // namespace trackdyn
