@@ -38,7 +38,7 @@ struct RandomRoadParams {
     v.field("n_min_cycles_per_m", n_min_cycles_per_m,
             {.unit = "cycles/m", .doc = "lowest spatial frequency synthesised", .min = 0.0, .min_open = true});
     v.field("n_max_cycles_per_m", n_max_cycles_per_m,
-            {.unit = "cycles/m", .doc = "highest spatial frequency synthesised", .min = 0.0, .min_open = true, .max = 100.0});
+            {.unit = "cycles/m", .doc = "highest spatial frequency synthesised", .min = 0.0, .max = 100.0, .min_open = true});
     v.field("components", components,
             {.doc = "number of sinusoids (equal spacing dn; the profile repeats after 1/dn metres)", .min = 1, .max = 100000});
     v.field("seed", seed, {.doc = "random seed of the phases (std::mt19937_64)", .min = 0.0, .max = 2147483647.0});
