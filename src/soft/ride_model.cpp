@@ -17,7 +17,8 @@ constexpr double kG = 9.80665;
 constexpr double kGaussX = 0.5773502691896258;  // 2-point Gauss-Legendre abscissa (weights 1)
 
 // State layout.
-constexpr std::size_t kZ = 0, kTheta = 1, kVz = 2, kW = 3, kWheels = 4;
+constexpr std::size_t kZ = 0, kTheta = 1, kVz = 2, kW = 3, kD = 4, kV = 5, kS = 6, kWheels = 7;
+constexpr double kSlipSpeedFloor = 0.1;  // m/s: track speed below which slip is taken relative to this
 }  // namespace
 
 // ---------------------------------------------------------------- parameters
@@ -55,6 +56,12 @@ double RideDrive::sprocket_speed(double t) const {
   return max_sprocket_speed_radps * u * u * (3.0 - 2.0 * u);
 }
 
+double RideDrive::sprocket_acceleration(double t) const {
+  if (t <= 0.0 || ramp_time_s <= 0.0 || t >= ramp_time_s) return 0.0;
+  const double u = t / ramp_time_s;
+  return max_sprocket_speed_radps * 6.0 * u * (1.0 - u) / ramp_time_s;
+}
+
 double RideDrive::sprocket_angle(double t) const {
   if (t <= 0.0) return 0.0;
   const double T = ramp_time_s, w = max_sprocket_speed_radps;
@@ -87,7 +94,7 @@ RideModel::RideModel(RideSetup setup) : s_(std::move(setup)) {
   // Terrain grid over the whole run (the motion is prescribed, so its extent is known).
   const double dx = s_.sample_spacing_m;
   grid_x0_ = v.sprocket_x_m - 2.0;
-  const double x1 = distance(s_.duration_s) + v.idler_x_m + 2.0;
+  const double x1 = distance_bound(s_.duration_s) + v.idler_x_m + 2.0;
   const auto count = static_cast<std::size_t>(std::ceil((x1 - grid_x0_) / dx)) + 2;
   if (count > 50'000'000)
     throw ConfigError({}, "ground.sample_spacing_m",
@@ -97,7 +104,10 @@ RideModel::RideModel(RideSetup setup) : s_(std::move(setup)) {
   states_ = {{"hull_z_m", "m", "CoG height above the road datum"},
              {"hull_pitch_rad", "rad", "hull pitch, + nose up"},
              {"hull_vz_mps", "m/s", "CoG vertical velocity, + up"},
-             {"hull_pitch_rate_radps", "rad/s", "pitch rate, + nose up"}};
+             {"hull_pitch_rate_radps", "rad/s", "pitch rate, + nose up"},
+             {"distance_m", "m", "distance travelled by the CoG"},
+             {"speed_mps", "m/s", "forward speed of the vehicle"},
+             {"slip_distance_m", "m", "track slip displacement relative to the ground since the start"}};
   for (std::size_t i = 0; i < nw_; ++i)
     states_.push_back({fmt::format("wheel_{}_z_m", nw_ - i), "m", "road-wheel axle height (1 = front)"});
   for (std::size_t i = 0; i < nw_; ++i)
@@ -109,9 +119,9 @@ RideModel::RideModel(RideSetup setup) : s_(std::move(setup)) {
       {"hull_pitch_deg", "deg", "hull pitch, + nose up"},
       {"hull_pitch_acceleration_radps2", "rad/s^2", "pitch acceleration, + nose up"},
       {"distance_m", "m", "distance travelled by the CoG"},
-      {"vehicle_speed_mps", "m/s", "forward speed (1 - slip) r omega"},
+      {"vehicle_speed_mps", "m/s", "forward speed of the vehicle"},
       {"sprocket_speed_radps", "rad/s", "prescribed sprocket speed (cubic STEP)"},
-      {"slip", "-", "track slip i = 1 - v / (r omega)"},
+      {"slip", "-", "track slip i = 1 - v / (r omega) (0 while r omega < 0.1 m/s)"},
       {"tractive_force_N", "N", "Janosi-Hanamoto shear thrust of the soil on the track = sprocket pull minus pretension"},
       {"compaction_resistance_N", "N", "horizontal component of the soil normal force on inclined track parts (+ resisting)"},
       {"sprocket_force_z_N", "N", "vertical force of the track on the sprocket (+ up)"},
@@ -129,8 +139,8 @@ RideModel::RideModel(RideSetup setup) : s_(std::move(setup)) {
   solve_static();
 }
 
-double RideModel::distance(double t) const {
-  return (1.0 - s_.drive.slip) * s_.vehicle.sprocket_pitch_radius_m * s_.drive.sprocket_angle(t);
+double RideModel::distance_bound(double t) const {
+  return 1.02 * s_.vehicle.sprocket_pitch_radius_m * s_.drive.sprocket_angle(t) + 1.0;
 }
 
 std::unique_ptr<sim::ModelData> RideModel::make_data() const {
@@ -157,7 +167,8 @@ std::unique_ptr<sim::ModelData> RideModel::make_data() const {
 
 void RideModel::node_geometry(double t, std::span<const double> x, RideData& d) const {
   const auto& v = s_.vehicle;
-  const double X = distance(t), Z = x[kZ], th = x[kTheta];
+  (void)t;
+  const double X = x[kD], Z = x[kZ], th = x[kTheta];
   d.node_x[0] = X + v.sprocket_x_m;
   d.node_z[0] = Z + v.sprocket_axle_above_cog_m + v.sprocket_x_m * th - v.sprocket_pitch_radius_m;
   for (std::size_t i = 0; i < nw_; ++i) {
@@ -172,8 +183,11 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
   const auto& v = s_.vehicle;
   node_geometry(t, x, d);
   const std::size_t K = nw_ + 2;
-  const double p = v.shoe_pitch_m, b = v.shoe_width_m, slip = s_.drive.slip;
-  const double phase = -slip * v.sprocket_pitch_radius_m * s_.drive.sprocket_angle(t);  // shoes slip back
+  const double p = v.shoe_pitch_m, b = v.shoe_width_m;
+  const double track_speed = v.sprocket_pitch_radius_m * s_.drive.sprocket_speed(t);
+  const double slip = (track_speed - x[kV]) / std::max(track_speed, kSlipSpeedFloor);
+  const double phase = -x[kS];  // shoes slip back relative to the ground
+  const double j_limit = std::abs(x[kS]);
   const long k_lo = static_cast<long>(std::floor((d.node_x[0] - phase) / p));
   const long k_hi = static_cast<long>(std::floor((d.node_x[K - 1] - phase) / p));
   const auto nshoe = static_cast<std::size_t>(k_hi - k_lo + 1);
@@ -236,7 +250,7 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
       const double Mc = d.shoe_M[ks] - 0.5 * p * N;
       const ShoePressure sp = linear_shoe_pressure(N, Mc, p, b);
       const double front_pin = phase + static_cast<double>(k_lo + static_cast<long>(ks) + 1) * p;
-      F = shoe_shear_force(sp, law_, p, b, slip * (x_front - front_pin), slip);
+      F = shoe_shear_force(sp, law_, p, b, slip * (x_front - front_pin), slip, j_limit);
     }
     d.shoe_shear[ks] = F;
     d.shoe_ahead[ks] = d.shoe_ahead[ks + 1] + F;
@@ -307,6 +321,15 @@ void RideModel::derivatives(double t, std::span<const double> x, int /*mode*/, s
   dxdt[kTheta] = x[kW];
   dxdt[kVz] = f.hull_force_z / m_h_ - kG;
   dxdt[kW] = f.hull_moment / v.pitch_inertia_kgm2;
+  const double r = v.sprocket_pitch_radius_m;
+  dxdt[kD] = x[kV];
+  dxdt[kS] = r * s_.drive.sprocket_speed(t) - x[kV];
+  if (s_.drive.slip_model == SlipModel::Prescribed)
+    dxdt[kV] = (1.0 - s_.drive.slip) * r * s_.drive.sprocket_acceleration(t);
+  else
+    dxdt[kV] = (f.thrust - f.compaction_resistance -
+                s_.drive.internal_resistance_coefficient * v.half_vehicle_mass_kg * kG * (x[kV] > 0 ? 1.0 : 0.0)) /
+               v.half_vehicle_mass_kg;
   for (std::size_t i = 0; i < nw_; ++i) {
     dxdt[kWheels + i] = x[kWheels + nw_ + i];
     dxdt[kWheels + nw_ + i] = (f.wheel_track_force[i] - f.wheel_susp_force[i]) / v.road_wheel_mass_kg - kG;
@@ -318,7 +341,7 @@ void RideModel::solve_static() {
   const std::size_t n = 2 + nw_;
   auto data = make_data();
   auto& d = static_cast<RideData&>(*data);
-  std::vector<double> x(4 + 2 * nw_, 0.0), dx(x.size());
+  std::vector<double> x(kWheels + 2 * nw_, 0.0), dx(x.size());
   const double W = v.half_vehicle_mass_kg * kG;
   const double len = v.road_wheel_x_m.back() - v.road_wheel_x_m.front() + (v.road_wheel_x_m[1] - v.road_wheel_x_m[0]);
   const double z0 = law_.virgin_sinkage(W / (v.shoe_width_m * len));
@@ -405,11 +428,12 @@ void RideModel::outputs(double t, std::span<const double> x, int mode, sim::Mode
   y[o++] = x[kZ] - x_static_[kZ];
   y[o++] = x[kTheta] * 180.0 / std::numbers::pi;
   y[o++] = dx[kW];
-  y[o++] = distance(t);
+  y[o++] = x[kD];
   const double omega = s_.drive.sprocket_speed(t);
-  y[o++] = (1.0 - s_.drive.slip) * v.sprocket_pitch_radius_m * omega;
+  y[o++] = x[kV];
   y[o++] = omega;
-  y[o++] = s_.drive.slip;
+  const double vt = v.sprocket_pitch_radius_m * omega;
+  y[o++] = vt > kSlipSpeedFloor ? (vt - x[kV]) / vt : 0.0;
   y[o++] = f.thrust;
   y[o++] = f.compaction_resistance;
   y[o++] = f.sprocket_force_z;

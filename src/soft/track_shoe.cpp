@@ -50,7 +50,7 @@ ShoePressure linear_shoe_pressure(double N, double M, double L, double b) {
 }
 
 double shoe_shear_force(const ShoePressure& p, const SoilLaw& soil, double L, double b, double j_front,
-                        double slip) {
+                        double slip, double j_limit) {
   if (p.contact == ShoeContact::None) return 0.0;
   // 3-point Gauss-Legendre over the contact interval (integrand smooth: linear x exponential).
   static constexpr double kX[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
@@ -60,8 +60,10 @@ double shoe_shear_force(const ShoePressure& p, const SoilLaw& soil, double L, do
   for (int q = 0; q < 3; ++q) {
     const double xi = mid + half * kX[q];
     double j = j_front + slip * (L - xi);
-    if (j < 0.0) j = 0.0;
-    s += kW[q] * soil.shear_stress(p.at(xi), j);
+    if (j > j_limit) j = j_limit;
+    if (j < -j_limit) j = -j_limit;
+    const double tau = soil.shear_stress(p.at(xi), std::abs(j));
+    s += kW[q] * (j < 0.0 ? -tau : tau);
   }
   return b * half * s;
 }

@@ -78,21 +78,34 @@ struct RideVehicle {
 RideVehicle load_ride_vehicle(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Sprocket speed: RecurDyn/ADAMS cubic STEP from 0 at t = 0 to omega_max at ramp_time, then constant.
-// Vehicle speed = (1 - slip) * sprocket radius * sprocket speed.
+// Slip: `dynamic` (default) integrates the forward motion of the half vehicle under soil thrust minus
+// compaction and internal resistance, so the slip i = 1 - v / (r omega) follows from the force balance;
+// `prescribed` imposes v = (1 - slip) r omega as Li & Tang 2015 do.
+enum class SlipModel { Dynamic, Prescribed };
+
 struct RideDrive {
   double max_sprocket_speed_radps = 67.0;
   double ramp_time_s = 6.0;
+  SlipModel slip_model = SlipModel::Dynamic;
   double slip = 0.05;
+  double internal_resistance_coefficient = 0.0;
 
   template <class V>
   void visit(V& v) {
     v.field("max_sprocket_speed_radps", max_sprocket_speed_radps,
             {.unit = "rad/s", .doc = "final sprocket angular speed (Li & Tang 2015: 67 rad/s ~ 60 km/h)", .min = 0.0});
     v.field("ramp_time_s", ramp_time_s, {.unit = "s", .doc = "duration of the cubic STEP from rest", .min = 0.0});
-    v.field("slip", slip, {.doc = "track slip i = 1 - v / (r omega), constant (the seed's value is lost: assumed)",
+    v.choice("slip_model", slip_model, {{"dynamic", SlipModel::Dynamic}, {"prescribed", SlipModel::Prescribed}},
+             {.doc = "dynamic: forward motion from thrust - resistance (slip follows); prescribed: constant slip"});
+    v.field("slip", slip, {.doc = "track slip i = 1 - v / (r omega) for slip_model: prescribed (the seed's value is lost: "
+                                  "assumed)",
                            .min = 0.0, .max = 1.0, .max_open = true});
+    v.field("internal_resistance_coefficient", internal_resistance_coefficient,
+            {.doc = "running-gear internal resistance / weight (slip_model: dynamic; the seed neglects it)", .min = 0.0,
+             .max = 1.0});
   }
   double sprocket_speed(double t) const;
+  double sprocket_acceleration(double t) const;
   double sprocket_angle(double t) const;  // integral of the speed from 0
 };
 
@@ -209,8 +222,8 @@ class RideModel final : public sim::Model {
 
   const RideSetup& setup() const { return s_; }
   std::size_t wheel_count() const { return nw_; }
-  // Ground position of the CoG at t (prescribed).
-  double distance(double t) const;
+  // Upper bound of the distance travelled by t (no slip): sizes the terrain grid.
+  double distance_bound(double t) const;
   // Static equilibrium at t = 0 (state without velocities) and the loads there.
   const std::vector<double>& static_state() const { return x_static_; }
   // Evaluates all forces at (t, x) with the memory in `data` (no memory change).

@@ -31,8 +31,10 @@ ShoePressure linear_shoe_pressure(double normal_N, double moment_Nm, double pitc
 
 // Shear force (N, + forward on the track) under a shoe: b * integral (c + p tan phi)(1 - exp(-j/K)) dxi
 // over the contact, with the shear displacement j(xi) = j_front + slip (L - xi) (grows toward the rear:
-// ground points under the shoe have been sheared since they met the track's front), j >= 0.
+// ground points under the shoe have been sheared since they met the track's front), limited to
+// |j| <= j_limit (the slip displacement accumulated since the start). Negative j (the track slides forward
+// relative to the ground: braking) gives a negative force.
 double shoe_shear_force(const ShoePressure& p, const SoilLaw& soil, double pitch_m, double width_m,
-                        double j_front_m, double slip);
+                        double j_front_m, double slip, double j_limit_m = 1e300);
 
 }  // namespace trackdyn::soft
