@@ -7,7 +7,7 @@ source: >-
   the CoG (read as above it), shoe width 0.464 m and pitch 0.153 m, road-wheel radius 0.30 m, sprocket
   pitch radius 0.25 m, idler radius 0.2 m, road-wheel spacing 0.92 m. Six road wheels (the seed's
   "first to sixth"), centred on the CoG. ASSUMED (lost in the text): road-wheel mass 150 kg, idler and
-  sprocket 3.15 m ahead of / behind the CoG, jounce travel 0.25 m; max_sinkage_m 0.2 m is the seed's
+  sprocket 3.15 m ahead of / behind the CoG, jounce travel 0.30 m from the static position; max_sinkage_m 0.2 m is the seed's
   maximum sinkage.
 half_vehicle_mass_kg: 20000
 pitch_inertia_kgm2: 115680.6
@@ -17,7 +17,7 @@ road_wheel_x_m: [-2.30, -1.38, -0.46, 0.46, 1.38, 2.30]
 road_wheel_axle_below_cog_m: 0.30
 suspension_stiffness_N_per_m: 170000
 suspension_damping_Ns_per_m: 5000
-suspension_travel_m: 0.25               # assumed
+suspension_travel_m: 0.30               # assumed
 idler_x_m: 3.15                         # assumed
 idler_axle_above_cog_m: 0.10
 idler_radius_m: 0.20

@@ -8,6 +8,7 @@
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/io/param_block.hpp"
 #include "trackdyn/io/yaml.hpp"
+#include "trackdyn/soft/ride_model.hpp"
 
 namespace trackdyn::analysis {
 
@@ -68,6 +69,8 @@ const std::vector<ModelEntry>& models() {
   static const std::vector<ModelEntry> list = {
       {"planar", "rigid hull in the ground plane on two contact models, with a drive (seed 000)",
        dynamics::prepare_planar, describe_scenario<dynamics::Scenario>},
+      {"ride", "half vehicle (hull heave/pitch, road wheels) on soft random terrain with soil memory (Li & Tang 2015)",
+       soft::prepare_ride_scenario, describe_scenario<soft::RideScenario>},
   };
   return list;
 }

@@ -18,7 +18,8 @@ constexpr double kGaussX = 0.5773502691896258;  // 2-point Gauss-Legendre abscis
 
 // State layout.
 constexpr std::size_t kZ = 0, kTheta = 1, kVz = 2, kW = 3, kD = 4, kV = 5, kS = 6, kWheels = 7;
-constexpr double kSlipSpeedFloor = 0.1;  // m/s: track speed below which slip is taken relative to this
+constexpr double kSlipSpeedFloor = 0.1;
+constexpr double kFreeMargin = 0.03;  // m: a track piece this far above the road at both ends is free  // m/s: track speed below which slip is taken relative to this
 }  // namespace
 
 // ---------------------------------------------------------------- parameters
@@ -206,18 +207,33 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
     double u = xa;
     long k = static_cast<long>(std::floor((u - phase) / p));
     double span_N = 0.0, span_Ma = 0.0;
+    double clear_u = 0.0;
+    {
+      double h_u = 0.0, zm_u = 0.0;
+      g.lookup(u, h_u, zm_u);
+      clear_u = za - h_u;
+    }
     while (u < xb) {
       const double pin = phase + static_cast<double>(k + 1) * p;
       const double w = std::min(pin, xb);
-      if (w > u) {
+      // Skip pieces clearly above the ground (free spans): both ends higher than the road by more than
+      // the profile can rise within one piece.
+      double h_w = 0.0, zm_w = 0.0;
+      g.lookup(w, h_w, zm_w);
+      const double clear_w = (za + slope * (w - xa)) - h_w;
+      const bool free_piece = clear_u > kFreeMargin && clear_w > kFreeMargin;
+      clear_u = clear_w;
+      if (w > u && !free_piece) {
         const double m = 0.5 * (u + w), hl = 0.5 * (w - u);
         const double rear_pin = phase + static_cast<double>(k) * p;
         double dN = 0.0, dMa = 0.0, dMr = 0.0;
         for (int q = -1; q <= 1; q += 2) {
           const double xq = m + q * hl * kGaussX;
-          const double zs = g.height(xq) - (za + slope * (xq - xa));
+          double hq = 0.0, zmq = 0.0;
+          g.lookup(xq, hq, zmq);
+          const double zs = hq - (za + slope * (xq - xa));
           if (zs > max_sink) max_sink = zs;
-          const double pr = law_.pressure(zs, g.max_sinkage(xq));
+          const double pr = law_.pressure(zs, zmq);
           const double fq = b * hl * pr;
           dN += fq;
           dMa += fq * (xq - xa);
@@ -250,7 +266,7 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
       const double Mc = d.shoe_M[ks] - 0.5 * p * N;
       const ShoePressure sp = linear_shoe_pressure(N, Mc, p, b);
       const double front_pin = phase + static_cast<double>(k_lo + static_cast<long>(ks) + 1) * p;
-      F = shoe_shear_force(sp, law_, p, b, slip * (x_front - front_pin), slip, j_limit);
+      F = shoe_shear_force(sp, law_, p, b, x_front - front_pin, slip, j_limit);
     }
     d.shoe_shear[ks] = F;
     d.shoe_ahead[ks] = d.shoe_ahead[ks + 1] + F;

@@ -41,6 +41,14 @@ SoilLaw make_soil_law(const Soil& s, double b) {
   law.c = s.cohesion_Pa;
   law.tan_phi = std::tan(s.friction_angle_deg * std::numbers::pi / 180.0);
   law.K = s.shear_deformation_modulus_m;
+  if (law.n >= 0.5) {
+    auto t = std::make_shared<std::vector<double>>(SoilLaw::kTableSize + 2);
+    for (std::size_t i = 0; i < t->size(); ++i) {
+      const double u = static_cast<double>(i) / SoilLaw::kTableSize;
+      (*t)[i] = law.virgin_exact(SoilLaw::kTableDepth * u * u);
+    }
+    law.table = std::move(t);
+  }
   return law;
 }
 

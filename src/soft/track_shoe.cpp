@@ -49,17 +49,18 @@ ShoePressure linear_shoe_pressure(double N, double M, double L, double b) {
   return s;
 }
 
-double shoe_shear_force(const ShoePressure& p, const SoilLaw& soil, double L, double b, double j_front,
+double shoe_shear_force(const ShoePressure& p, const SoilLaw& soil, double L, double b, double d_front,
                         double slip, double j_limit) {
   if (p.contact == ShoeContact::None) return 0.0;
-  // 3-point Gauss-Legendre over the contact interval (integrand smooth: linear x exponential).
-  static constexpr double kX[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
-  static constexpr double kW[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  // 2-point Gauss-Legendre over the contact interval (integrand smooth: linear x exponential).
+  static constexpr double kX[2] = {-0.5773502691896258, 0.5773502691896258};
+  static constexpr double kW[2] = {1.0, 1.0};
   const double mid = 0.5 * (p.xi_start + p.xi_end), half = 0.5 * (p.xi_end - p.xi_start);
   double s = 0.0;
-  for (int q = 0; q < 3; ++q) {
+  for (int q = 0; q < 2; ++q) {
     const double xi = mid + half * kX[q];
-    double j = j_front + slip * (L - xi);
+    const double d = d_front + L - xi;
+    double j = d > 0.0 ? slip * d : 0.0;
     if (j > j_limit) j = j_limit;
     if (j < -j_limit) j = -j_limit;
     const double tau = soil.shear_stress(p.at(xi), std::abs(j));

@@ -254,3 +254,13 @@ struct PreparedRide {
 PreparedRide prepare_ride(const std::string& scenario_file, const std::vector<std::string>& overrides = {});
 
 }  // namespace trackdyn::soft
+
+namespace trackdyn::analysis {
+struct PreparedScenario;
+}
+namespace trackdyn::soft {
+// The registry entry's prepare (`model: ride`): PreparedScenario with the summary statistics (peak and
+// RMS hull vertical acceleration and mean tractive force over the steady part, t >= ramp_time_s).
+analysis::PreparedScenario prepare_ride_scenario(const std::string& scenario_file,
+                                                 const std::vector<std::string>& overrides);
+}  // namespace trackdyn::soft

@@ -7,6 +7,7 @@
 //  * Janosi-Hanamoto shear                       tau = (c + p tan phi)(1 - exp(-j / K))
 // Pressures in Pa, sinkage z in m (down positive), shear displacement j in m.
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,18 +54,36 @@ Soil load_soil(const std::string& path, const std::vector<std::string>& override
 Soil elastic_ground(double stiffness_N_per_m3, double friction_coefficient);
 
 // The soil evaluated for one plate width b (all inline: called per quadrature point).
+// z^n is tabulated on [0, kTableDepth] against u = sqrt(z / kTableDepth) (smooth in u for n >= 0.5, so
+// linear interpolation is accurate to ~1e-6 relative); beyond the table and for n < 0.5: std::pow.
 struct SoilLaw {
+  static constexpr double kTableDepth = 1.0;  // m
+  static constexpr int kTableSize = 4096;
   double k_eq = 0;     // k_c / b + k_phi
   double n = 1;
   double k0 = 0, Au = 0;
   double c = 0, tan_phi = 0, K = 1;
+  std::shared_ptr<const std::vector<double>> table;  // k_eq z^n at u_i = i / kTableSize (empty: pow)
 
+  double virgin_exact(double z) const { return z > 0.0 ? k_eq * std::pow(z, n) : 0.0; }
   // Pressure on virgin soil at sinkage z (0 for z <= 0).
-  double virgin(double z) const { return z > 0.0 ? k_eq * std::pow(z, n) : 0.0; }
+  double virgin(double z) const {
+    if (!(z > 0.0)) return 0.0;
+    if (table && z < kTableDepth) {
+      const double u = std::sqrt(z * (1.0 / kTableDepth)) * kTableSize;
+      const auto i = static_cast<std::size_t>(u);
+      const double w = u - static_cast<double>(i);
+      const double* t = table->data();
+      return t[i] + w * (t[i + 1] - t[i]);
+    }
+    return k_eq * std::pow(z, n);
+  }
   double unloading_slope(double z_max) const { return k0 + Au * z_max; }
   // Pressure at sinkage z where the largest sinkage so far is z_max (>= 0): the virgin curve beyond
-  // z_max, the unloading/reloading line below it (never negative: the plate leaves the soil).
+  // z_max, the unloading/reloading line below it (never negative: the plate leaves the soil; never
+  // above the original surface, z <= 0).
   double pressure(double z, double z_max) const {
+    if (!(z > 0.0)) return 0.0;
     if (z >= z_max) return virgin(z);
     const double p = virgin(z_max) - unloading_slope(z_max) * (z_max - z);
     return p > 0.0 ? p : 0.0;

@@ -23,6 +23,23 @@ class TerrainGrid {
 
   double height(double x) const { return interp(h_, x); }
   double max_sinkage(double x) const { return interp(zmax_, x); }
+  // Both at once (one index computation).
+  void lookup(double x, double& h, double& zmax) const {
+    const double u = (x - x0_) * inv_dx_;
+    std::size_t i = 0;
+    double w = 0.0;
+    if (u > 0.0) {
+      i = static_cast<std::size_t>(u);
+      if (i + 1 >= h_.size()) {
+        h = h_.back();
+        zmax = zmax_.back();
+        return;
+      }
+      w = u - static_cast<double>(i);
+    }
+    h = h_[i] + w * (h_[i + 1] - h_[i]);
+    zmax = zmax_[i] + w * (zmax_[i + 1] - zmax_[i]);
+  }
   double height_at(std::size_t g) const { return h_[g]; }
   double max_sinkage_at(std::size_t g) const { return zmax_[g]; }
 

@@ -29,12 +29,12 @@ struct ShoePressure {
 // N >= 0 (N <= 0: no contact), M about the shoe centre (N m, + when the load lies toward the front pin).
 ShoePressure linear_shoe_pressure(double normal_N, double moment_Nm, double pitch_m, double width_m);
 
-// Shear force (N, + forward on the track) under a shoe: b * integral (c + p tan phi)(1 - exp(-j/K)) dxi
-// over the contact, with the shear displacement j(xi) = j_front + slip (L - xi) (grows toward the rear:
-// ground points under the shoe have been sheared since they met the track's front), limited to
-// |j| <= j_limit (the slip displacement accumulated since the start). Negative j (the track slides forward
-// relative to the ground: braking) gives a negative force.
+// Shear force (N, + forward on the track) under a shoe: b * integral (c + p tan phi)(1 - exp(-|j|/K)) dxi
+// over the contact, sign of j. The shear displacement of the soil at xi is j = slip * d(xi), d = the
+// distance behind the point where shearing starts (Wong: j = i x from the front of the contact),
+// d(xi) = max(0, d_front + L - xi) with d_front that distance for the front pin; |j| <= j_limit (the slip
+// displacement accumulated since the start). Negative slip (braking) gives a negative force.
 double shoe_shear_force(const ShoePressure& p, const SoilLaw& soil, double pitch_m, double width_m,
-                        double j_front_m, double slip, double j_limit_m = 1e300);
+                        double d_front_m, double slip, double j_limit_m = 1e300);
 
 }  // namespace trackdyn::soft
