@@ -51,8 +51,8 @@ RideVehicle load_ride_vehicle(const std::string& path, const std::vector<std::st
 }
 
 double RideDrive::sprocket_speed(double t) const {
-  if (t <= 0.0) return 0.0;
   if (ramp_time_s <= 0.0 || t >= ramp_time_s) return max_sprocket_speed_radps;
+  if (t <= 0.0) return 0.0;
   const double u = t / ramp_time_s;
   return max_sprocket_speed_radps * u * u * (3.0 - 2.0 * u);
 }
@@ -414,6 +414,9 @@ void RideModel::initial_state(sim::ModelData& data, std::span<double> x, int& mo
   auto& d = static_cast<RideData&>(data);
   d.grid.set_max_sinkage_values(zmax_static_);
   std::copy(x_static_.begin(), x_static_.end(), x.begin());
+  // Without a ramp the run starts at speed: no slip yet (dynamic) or the prescribed slip.
+  const double slip0 = s_.drive.slip_model == SlipModel::Prescribed ? s_.drive.slip : 0.0;
+  x[kV] = (1.0 - slip0) * s_.vehicle.sprocket_pitch_radius_m * s_.drive.sprocket_speed(0.0);
   mode = 0;
 }
 
