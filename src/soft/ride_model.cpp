@@ -377,36 +377,41 @@ void RideModel::solve_static() {
   std::vector<double> r(n), r2(n);
   Eigen::MatrixXd J(static_cast<long>(n), static_cast<long>(n));
   Eigen::VectorXd rhs(static_cast<long>(n));
-  bool ok = false;
-  for (int it = 0; it < 100; ++it) {
-    residual(x, r);
-    double rmax = 0.0;
-    for (double e : r) rmax = std::max(rmax, std::abs(e));
-    if (rmax < 1e-7 * W) {
-      ok = true;
-      break;
+  // Newton on virgin soil, then again with the memory the static sinkage leaves (so that the state is an
+  // equilibrium of the model as it runs: memory interpolated between grid points).
+  for (int pass = 0; pass < 3; ++pass) {
+    bool ok = false;
+    for (int it = 0; it < 100; ++it) {
+      residual(x, r);
+      double rmax = 0.0;
+      for (double e : r) rmax = std::max(rmax, std::abs(e));
+      if (rmax < 1e-7 * W) {
+        ok = true;
+        break;
+      }
+      for (std::size_t u = 0; u < n; ++u) {
+        const double h = 1e-8;
+        const double keep = unknown(u);
+        unknown(u) = keep + h;
+        residual(x, r2);
+        unknown(u) = keep;
+        for (std::size_t q = 0; q < n; ++q) J(static_cast<long>(q), static_cast<long>(u)) = (r2[q] - r[q]) / h;
+        rhs[static_cast<long>(u)] = -r[u];
+      }
+      Eigen::VectorXd step = J.partialPivLu().solve(rhs);
+      const double big = step.lpNorm<Eigen::Infinity>();
+      const double limit = 0.01;  // m (or rad): damped Newton
+      if (!std::isfinite(big)) break;
+      if (big > limit) step *= limit / big;
+      for (std::size_t u = 0; u < n; ++u) unknown(u) += step[static_cast<long>(u)];
     }
-    for (std::size_t u = 0; u < n; ++u) {
-      const double h = 1e-8;
-      const double keep = unknown(u);
-      unknown(u) = keep + h;
-      residual(x, r2);
-      unknown(u) = keep;
-      for (std::size_t q = 0; q < n; ++q) J(static_cast<long>(q), static_cast<long>(u)) = (r2[q] - r[q]) / h;
-      rhs[static_cast<long>(u)] = -r[u];
-    }
-    Eigen::VectorXd step = J.partialPivLu().solve(rhs);
-    const double big = step.lpNorm<Eigen::Infinity>();
-    const double limit = 0.01;  // m (or rad): damped Newton
-    if (!std::isfinite(big)) break;
-    if (big > limit) step *= limit / big;
-    for (std::size_t u = 0; u < n; ++u) unknown(u) += step[static_cast<long>(u)];
+    if (!ok)
+      throw ConfigError({}, "ground",
+                        "no static equilibrium found for this vehicle on this soil (does it sink without limit?)");
+    after_step(0.0, x, 0, d);
   }
-  if (!ok)
-    throw ConfigError({}, "ground", "no static equilibrium found for this vehicle on this soil (does it sink without limit?)");
   x_static_ = x;
   // The vehicle has pressed the soil to its static sinkage before it starts.
-  after_step(0.0, x_static_, 0, d);
   zmax_static_ = d.grid.max_sinkage_values();
 }
 
