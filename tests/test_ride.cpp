@@ -103,7 +103,7 @@ TEST(Ride, FlatRigidRoadConstantSpeedGivesNoVerticalAcceleration) {
   // No slip prescribed, or slip from the force balance (no resistance on flat rigid ground).
   for (const char* slip : {"drive.slip_model=prescribed", "drive.slip_model=dynamic"}) {
     const auto p = prepare_ride(kScenario, {"ground.type=rigid", "ground.road=flat", "drive.ramp_time_s=0",
-                                            "drive.slip=0", slip, "duration_s=2"});
+                                            "drive.slip=0", slip, "duration_s=2", "integrator.fixed_step_s=0.001"});
     const Stats s = run(p, 0.0);
     EXPECT_EQ(s.result.status, sim::Status::Completed);
     EXPECT_LT(s.peak, 1e-3) << slip;

@@ -21,6 +21,6 @@ drive:
   slip: 0.05                 # assumed (the seed's value is lost in the text)
 integrator:
   method: fixed_rk4
-  fixed_step_s: 0.002
+  fixed_step_s: 0.004        # converged to ~1 % in RMS acceleration (docs/ride.md)
 output:
   interval_s: 0.005

@@ -259,6 +259,11 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
   const double x_front = d.node_x[nw_];  // shear displacement counted from the front road wheel
   double thrust = 0.0;
   d.shoe_ahead[nshoe] = 0.0;
+  // Fast path for fully loaded shoes (trapezoid) behind the shear start: exp(-|j|/K) factorises into a
+  // per-shoe and a per-point factor, one exp per shoe instead of one per quadrature point (same value).
+  const double xi0 = 0.5 * p * (1.0 - kGaussX), xi1 = 0.5 * p * (1.0 + kGaussX);
+  const double aslip = std::abs(slip), sgn = slip < 0.0 ? -1.0 : 1.0;
+  const double e0 = std::exp(aslip * xi0 / law_.K), e1 = std::exp(aslip * xi1 / law_.K);
   for (std::size_t ks = nshoe; ks-- > 0;) {
     double F = 0.0;
     const double N = d.shoe_N[ks];
@@ -266,7 +271,15 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
       const double Mc = d.shoe_M[ks] - 0.5 * p * N;
       const ShoePressure sp = linear_shoe_pressure(N, Mc, p, b);
       const double front_pin = phase + static_cast<double>(k_lo + static_cast<long>(ks) + 1) * p;
-      F = shoe_shear_force(sp, law_, p, b, x_front - front_pin, slip, j_limit);
+      const double df = x_front - front_pin;
+      if (sp.contact == ShoeContact::Trapezoid && df + p - xi1 > 0.0 && aslip * (df + p - xi0) <= j_limit) {
+        const double base = std::exp(-aslip * (df + p) / law_.K);
+        const double t0 = (law_.c + sp.at(xi0) * law_.tan_phi) * (1.0 - base * e0);
+        const double t1 = (law_.c + sp.at(xi1) * law_.tan_phi) * (1.0 - base * e1);
+        F = sgn * b * 0.5 * p * (t0 + t1);
+      } else {
+        F = shoe_shear_force(sp, law_, p, b, df, slip, j_limit);
+      }
     }
     d.shoe_shear[ks] = F;
     d.shoe_ahead[ks] = d.shoe_ahead[ks + 1] + F;
