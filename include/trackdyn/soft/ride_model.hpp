@@ -29,7 +29,7 @@ struct RideVehicle {
   double road_wheel_axle_below_cog_m = 0.30;
   double suspension_stiffness_N_per_m = 170e3;
   double suspension_damping_Ns_per_m = 5e3;
-  double suspension_travel_m = 0.25;
+  double suspension_travel_m = 0.30;
   double idler_x_m = 3.15, idler_axle_above_cog_m = 0.10, idler_radius_m = 0.20;
   double sprocket_x_m = -3.15, sprocket_axle_above_cog_m = 0.10, sprocket_pitch_radius_m = 0.25;
   double track_pretension_N = 40e3;
@@ -50,7 +50,7 @@ struct RideVehicle {
     v.field("road_wheel_x_m", road_wheel_x_m,
             {.unit = "m", .doc = "road-wheel axle positions from the CoG, + forward, rear to front"});
     v.field("road_wheel_axle_below_cog_m", road_wheel_axle_below_cog_m,
-            {.unit = "m", .doc = "road-wheel axles below the CoG at the design (unloaded-spring reference) position"});
+            {.unit = "m", .doc = "road-wheel axles below the CoG at the design position (spring preload = hull weight / wheel count)"});
     v.field("suspension_stiffness_N_per_m", suspension_stiffness_N_per_m,
             {.unit = "N/m", .doc = "spring rate per road wheel", .min = 0.0, .min_open = true});
     v.field("suspension_damping_Ns_per_m", suspension_damping_Ns_per_m,
