@@ -148,7 +148,7 @@ TEST(Ride, MultiPassRearWheelsSinkLessPerPass) {
   EXPECT_GT(first_pass, 0.005);
   for (std::size_t k = 1; k < nw; ++k) {
     const double increment = std::max(0.0, z[k] - deepest);
-    EXPECT_LT(increment, 0.5 * first_pass) << "wheel " << k + 1;
+    EXPECT_LT(increment, 0.15 * first_pass) << "wheel " << k + 1;
     deepest = std::max(deepest, z[k]);
   }
 }
