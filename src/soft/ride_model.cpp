@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Dense>
@@ -189,9 +190,25 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
   const double slip = (track_speed - x[kV]) / std::max(track_speed, kSlipSpeedFloor);
   const double phase = -x[kS];  // shoes slip back relative to the ground
   const double j_limit = std::abs(x[kS]);
+  // A diverged trial state (non-finite or absurd) must not reach the integer shoe indexing: report NaN
+  // forces and let the integrator's non-finite check end the run with its status.
+  auto sane = [](double q) { return std::isfinite(q) && std::abs(q) < 1e9; };
+  bool ok = sane(phase) && sane(x[kZ]) && sane(x[kTheta]);
+  for (std::size_t k = 0; k < K && ok; ++k) ok = sane(d.node_x[k]) && sane(d.node_z[k]);
+  if (!ok) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    f.hull_force_z = f.hull_moment = f.thrust = f.compaction_resistance = f.soil_normal_total = nan;
+    f.sprocket_force_z = f.idler_force_z = f.max_sinkage = nan;
+    std::fill(f.wheel_track_force.begin(), f.wheel_track_force.end(), nan);
+    std::fill(f.wheel_susp_force.begin(), f.wheel_susp_force.end(), nan);
+    std::fill(f.wheel_sinkage.begin(), f.wheel_sinkage.end(), nan);
+    f.shoe_phase = 0.0;
+    f.shoe_first = 0;
+    return;
+  }
   const long k_lo = static_cast<long>(std::floor((d.node_x[0] - phase) / p));
   const long k_hi = static_cast<long>(std::floor((d.node_x[K - 1] - phase) / p));
-  const auto nshoe = static_cast<std::size_t>(k_hi - k_lo + 1);
+  const auto nshoe = std::min(static_cast<std::size_t>(k_hi - k_lo + 1), d.shoe_N.size());
   f.shoe_phase = phase;
   f.shoe_first = k_lo;
   std::fill(d.shoe_N.begin(), d.shoe_N.begin() + static_cast<long>(nshoe), 0.0);
@@ -441,6 +458,8 @@ void RideModel::initial_state(sim::ModelData& data, std::span<double> x, int& mo
 void RideModel::after_step(double t, std::span<const double> x, int /*mode*/, sim::ModelData& data) const {
   auto& d = static_cast<RideData&>(data);
   node_geometry(t, x, d);
+  for (double v : d.node_x)
+    if (!std::isfinite(v)) return;
   TerrainGrid& g = d.grid;
   const std::size_t K = nw_ + 2;
   std::size_t j = 0;
@@ -483,6 +502,10 @@ void RideModel::outputs(double t, std::span<const double> x, int mode, sim::Mode
   for (std::size_t k = 0; k < nw_; ++k) {
     const std::size_t i = nw_ - 1 - k;
     const double xn = d.node_x[i + 1];
+    if (!std::isfinite(xn) || !std::isfinite(f.shoe_phase) || std::abs(xn) > 1e9) {
+      y[o++] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
     const long ks = static_cast<long>(std::floor((xn - f.shoe_phase) / p)) - f.shoe_first;
     double pmax = 0.0;
     if (ks >= 0 && static_cast<std::size_t>(ks) < d.shoe_N.size()) {
