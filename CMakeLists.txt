@@ -39,19 +39,56 @@ if(TRACKDYN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-file(GLOB_RECURSE TRACKDYN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-add_library(trackdyn STATIC ${TRACKDYN_SOURCES})
+# ---- the library: one static target per layer, dependencies PRIVATE unless a public header needs them.
+# Layers, lowest first: core, io, contact, driveline, models, solver, analysis (docs/architecture.md).
+# scripts/check_layers.py (run by the build, target check_layers) fails the build on a wrong-way include.
+set(TRACKDYN_LAYER_core src/core/error.cpp src/core/schema.cpp src/core/vehicle.cpp src/sim/model.cpp)
+file(GLOB TRACKDYN_LAYER_io CONFIGURE_DEPENDS src/io/*.cpp)
+file(GLOB TRACKDYN_LAYER_contact CONFIGURE_DEPENDS src/contact/*.cpp)
+file(GLOB TRACKDYN_LAYER_driveline CONFIGURE_DEPENDS src/driveline/*.cpp)
+file(GLOB TRACKDYN_LAYER_models CONFIGURE_DEPENDS src/steady/*.cpp src/soft/*.cpp)
+list(FILTER TRACKDYN_LAYER_models EXCLUDE REGEX "ride_scenario\\.cpp$")
+list(APPEND TRACKDYN_LAYER_models src/dynamics/planar_vehicle.cpp src/dynamics/planar_model.cpp)
+set(TRACKDYN_LAYER_solver src/sim/simulator.cpp src/sim/cvode_stepper.cpp)
+file(GLOB TRACKDYN_LAYER_analysis CONFIGURE_DEPENDS src/analysis/*.cpp)
+list(APPEND TRACKDYN_LAYER_analysis src/dynamics/scenario.cpp src/dynamics/simulation.cpp src/dynamics/stationary.cpp
+  src/soft/ride_scenario.cpp)
+set(TRACKDYN_LAYERS core io contact driveline models solver analysis)
+foreach(layer ${TRACKDYN_LAYERS})
+  add_library(trackdyn_${layer} STATIC ${TRACKDYN_LAYER_${layer}})
+  add_library(trackdyn::${layer} ALIAS trackdyn_${layer})
+  target_include_directories(trackdyn_${layer} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(trackdyn_${layer} PUBLIC cxx_std_20)
+  target_link_libraries(trackdyn_${layer} PRIVATE fmt::fmt $<BUILD_INTERFACE:trackdyn_warnings>)
+  set_target_properties(trackdyn_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endforeach()
+target_link_libraries(trackdyn_io PUBLIC trackdyn_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+target_link_libraries(trackdyn_contact PUBLIC trackdyn_core)
+target_link_libraries(trackdyn_driveline PUBLIC trackdyn_core trackdyn_io)
+target_link_libraries(trackdyn_models PUBLIC trackdyn_core trackdyn_contact trackdyn_driveline
+  PRIVATE trackdyn_io Eigen3::Eigen Boost::headers)
+target_link_libraries(trackdyn_solver PUBLIC trackdyn_core
+  PRIVATE Boost::headers ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB})
+target_include_directories(trackdyn_solver SYSTEM PRIVATE ${SUNDIALS_INCLUDE_DIR})
+target_link_libraries(trackdyn_analysis PUBLIC trackdyn_models trackdyn_solver trackdyn_io
+  PRIVATE Eigen3::Eigen Boost::headers)
+# The umbrella target users link: everything.
+add_library(trackdyn INTERFACE)
 add_library(trackdyn::trackdyn ALIAS trackdyn)
-target_include_directories(trackdyn PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(trackdyn PUBLIC cxx_std_20)
-target_link_libraries(trackdyn
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp fmt::fmt Boost::headers ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB}
-          $<BUILD_INTERFACE:trackdyn_warnings>)
-target_include_directories(trackdyn SYSTEM PRIVATE ${SUNDIALS_INCLUDE_DIR})
-set_target_properties(trackdyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(trackdyn INTERFACE trackdyn_analysis)
+find_program(TRACKDYN_PYTHON_FOR_CHECKS python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/layers.ok
+  COMMAND ${TRACKDYN_PYTHON_FOR_CHECKS} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR}/layers.ok
+  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${TRACKDYN_LAYER_core} ${TRACKDYN_LAYER_io} ${TRACKDYN_LAYER_contact}
+          ${TRACKDYN_LAYER_driveline} ${TRACKDYN_LAYER_models} ${TRACKDYN_LAYER_solver} ${TRACKDYN_LAYER_analysis}
+  COMMENT "Checking that no layer includes a higher one")
+add_custom_target(check_layers ALL DEPENDS ${PROJECT_BINARY_DIR}/layers.ok)
+foreach(layer ${TRACKDYN_LAYERS})
+  add_dependencies(trackdyn_${layer} check_layers)
+endforeach()
 
 # Where the CLI finds its plotting script: next to the sources in the build tree, in share/ when installed.
 set(TRACKDYN_PYTHON "/usr/bin/python3" CACHE FILEPATH "Debian's python3 (with python3-matplotlib) used for plots")
@@ -91,7 +128,8 @@ if(TRACKDYN_BUILD_BENCH)
 endif()
 
 # ---- install / package ----
-install(TARGETS trackdyn EXPORT trackdynTargets
+install(TARGETS trackdyn trackdyn_core trackdyn_io trackdyn_contact trackdyn_driveline trackdyn_models trackdyn_solver
+  trackdyn_analysis EXPORT trackdynTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS trackdyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

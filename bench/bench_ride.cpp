@@ -7,7 +7,7 @@
 #include <map>
 #include <memory>
 
-#include "trackdyn/soft/ride_model.hpp"
+#include "trackdyn/soft/ride_scenario.hpp"
 
 using namespace trackdyn;
 

@@ -10,7 +10,7 @@
 #include "trackdyn/contact/track_module.hpp"
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/sim/simulator.hpp"
-#include "trackdyn/soft/ride_model.hpp"
+#include "trackdyn/soft/ride_scenario.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::soft;

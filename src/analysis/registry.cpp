@@ -9,7 +9,7 @@
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/io/param_block_impl.hpp"
 #include "trackdyn/io/yaml.hpp"
-#include "trackdyn/soft/ride_model.hpp"
+#include "trackdyn/soft/ride_scenario.hpp"
 
 namespace trackdyn::analysis {
 

@@ -73,13 +73,6 @@ double RideDrive::sprocket_angle(double t) const {
   return w * T * (u * u * u - 0.5 * u * u * u * u);
 }
 
-void RideScenario::check(const schema::Context& ctx) const {
-  if (model != "ride") ctx.fail("model", "expected 'ride' for this scenario schema, got '" + model + "'");
-  if (ground.type == GroundType::Soft && ground.soil_file.empty())
-    ctx.fail("ground.soil", "expected a soil file for ground.type: soft");
-  if (ground.road == RoadType::Csv && ground.road_csv_file.empty())
-    ctx.fail("ground.road_csv", "expected a CSV file for ground.road: csv");
-}
 
 // ---------------------------------------------------------------- model
 
@@ -558,46 +551,6 @@ std::vector<double> RideModel::breakpoints() const {
 std::string RideModel::describe_state(std::span<const double> x, int /*mode*/) const {
   return fmt::format("hull z {:.4f} m, pitch {:.3f} deg, vz {:.3f} m/s", x[kZ], x[kTheta] * 180.0 / std::numbers::pi,
                      x[kVz]);
-}
-
-// ---------------------------------------------------------------- scenario
-
-PreparedRide prepare_ride(const std::string& scenario_file, const std::vector<std::string>& overrides) {
-  namespace fs = std::filesystem;
-  PreparedRide out;
-  out.file = scenario_file;
-  std::vector<std::string> own, veh, soil;
-  for (const auto& kv : overrides) {
-    if (kv.rfind("vehicle.", 0) == 0) veh.push_back(kv.substr(8));
-    else if (kv.rfind("soil.", 0) == 0) soil.push_back(kv.substr(5));
-    else own.push_back(kv);
-  }
-  out.scenario = io::load_yaml_file<RideScenario>(scenario_file, own);
-  const auto& sc = out.scenario;
-  const fs::path dir = fs::path(scenario_file).parent_path();
-  auto rel = [&](const std::string& f) { return (dir / f).lexically_normal().string(); };
-  RideSetup setup;
-  setup.vehicle = load_ride_vehicle(rel(sc.vehicle_file), veh);
-  if (sc.ground.type == GroundType::Soft) setup.soil = load_soil(rel(sc.ground.soil_file), soil);
-  else setup.soil = elastic_ground(sc.ground.rigid_stiffness_N_per_m3, sc.ground.rigid_friction_coefficient);
-  switch (sc.ground.road) {
-    case RoadType::Flat: setup.road = RoadProfile::flat(); break;
-    case RoadType::Iso8608: setup.road = RoadProfile::random(sc.ground.iso8608); break;
-    case RoadType::Csv: setup.road = RoadProfile::from_csv(rel(sc.ground.road_csv_file)); break;
-  }
-  setup.drive = sc.drive;
-  setup.duration_s = sc.duration_s;
-  setup.sample_spacing_m = sc.ground.sample_spacing_m;
-  try {
-    out.model = std::make_shared<const RideModel>(std::move(setup));
-  } catch (const ConfigError& e) {
-    if (e.file().empty()) throw e.with_file(scenario_file);
-    throw;
-  }
-  out.options.duration_s = sc.duration_s;
-  out.options.output_interval_s = sc.output.interval_s;
-  out.options.integrator = sc.integrator;
-  return out;
 }
 
 }  // namespace trackdyn::soft

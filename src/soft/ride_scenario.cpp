@@ -1,10 +1,64 @@
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include <filesystem>
 
 #include "trackdyn/analysis/registry.hpp"
 #include "trackdyn/io/json.hpp"
-#include "trackdyn/soft/ride_model.hpp"
+#include "trackdyn/io/yaml.hpp"
+#include "trackdyn/soft/ride_scenario.hpp"
 
 namespace trackdyn::soft {
+
+void RideScenario::check(const schema::Context& ctx) const {
+  if (model != "ride") ctx.fail("model", "expected 'ride' for this scenario schema, got '" + model + "'");
+  if (ground.type == GroundType::Soft && ground.soil_file.empty())
+    ctx.fail("ground.soil", "expected a soil file for ground.type: soft");
+  if (ground.road == RoadType::Csv && ground.road_csv_file.empty())
+    ctx.fail("ground.road_csv", "expected a CSV file for ground.road: csv");
+}
+
+// ---------------------------------------------------------------- scenario
+
+PreparedRide prepare_ride(const std::string& scenario_file, const std::vector<std::string>& overrides) {
+  namespace fs = std::filesystem;
+  PreparedRide out;
+  out.file = scenario_file;
+  std::vector<std::string> own, veh, soil;
+  for (const auto& kv : overrides) {
+    if (kv.rfind("vehicle.", 0) == 0) veh.push_back(kv.substr(8));
+    else if (kv.rfind("soil.", 0) == 0) soil.push_back(kv.substr(5));
+    else own.push_back(kv);
+  }
+  out.scenario = io::load_yaml_file<RideScenario>(scenario_file, own);
+  const auto& sc = out.scenario;
+  const fs::path dir = fs::path(scenario_file).parent_path();
+  auto rel = [&](const std::string& f) { return (dir / f).lexically_normal().string(); };
+  RideSetup setup;
+  setup.vehicle = load_ride_vehicle(rel(sc.vehicle_file), veh);
+  if (sc.ground.type == GroundType::Soft) setup.soil = load_soil(rel(sc.ground.soil_file), soil);
+  else setup.soil = elastic_ground(sc.ground.rigid_stiffness_N_per_m3, sc.ground.rigid_friction_coefficient);
+  switch (sc.ground.road) {
+    case RoadType::Flat: setup.road = RoadProfile::flat(); break;
+    case RoadType::Iso8608: setup.road = RoadProfile::random(sc.ground.iso8608); break;
+    case RoadType::Csv: setup.road = RoadProfile::from_csv(rel(sc.ground.road_csv_file)); break;
+  }
+  setup.drive = sc.drive;
+  setup.duration_s = sc.duration_s;
+  setup.sample_spacing_m = sc.ground.sample_spacing_m;
+  try {
+    out.model = std::make_shared<const RideModel>(std::move(setup));
+  } catch (const ConfigError& e) {
+    if (e.file().empty()) throw e.with_file(scenario_file);
+    throw;
+  }
+  out.options.duration_s = sc.duration_s;
+  out.options.output_interval_s = sc.output.interval_s;
+  out.options.integrator = sc.integrator;
+  return out;
+}
+
+
 
 analysis::PreparedScenario prepare_ride_scenario(const std::string& scenario_file,
                                                  const std::vector<std::string>& overrides) {
