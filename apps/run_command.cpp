@@ -291,7 +291,27 @@ int run_scenarios(const RunOptions& o) {
   return worst;
 }
 
+// The column dictionary of a scenario's model (the declared outputs), as a Markdown table.
+int print_columns(const std::string& scenario, const std::vector<std::string>& sets) {
+  const auto prep = analysis::prepare_scenario(scenario, sets);
+  fmt::print("| column | unit | meaning |\n|---|---|---|\n| `t_s` | s | time |\n");
+  for (const auto& v : prep.model->output_variables())
+    fmt::print("| `{}` | {} | {} |\n", v.name, v.unit == "mode" ? "name" : v.unit, v.doc);
+  return kOk;
+}
+
 void add_run_commands(CLI::App& app, int& exit_code) {
+  {
+    struct ColumnsOptions {
+      std::string scenario;
+      std::vector<std::string> sets;
+    };
+    auto co = std::make_shared<ColumnsOptions>();
+    auto* c = app.add_subcommand("columns", "print the output columns (name, unit, meaning) a scenario's run writes");
+    c->add_option("scenario", co->scenario, "scenario YAML file")->required();
+    c->add_option("--set", co->sets, "override a scenario parameter");
+    c->callback([co, &exit_code] { exit_code = print_columns(co->scenario, co->sets); });
+  }
   auto o = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand("run", "run transient scenarios (track module + planar hull + drive)");
   cmd->add_option("scenario", o->scenarios, "scenario YAML file(s); several: one sub-folder each plus comparison plots")

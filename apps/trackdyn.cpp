@@ -7,6 +7,7 @@
 #include "cli_common.hpp"
 #include "run_command.hpp"
 #include "steady_command.hpp"
+#include "trackdyn/analysis/registry.hpp"
 #include "trackdyn/core/terrain.hpp"
 #include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
@@ -15,16 +16,17 @@
 
 namespace {
 void add_schema_command(CLI::App& app) {
-  static std::string which;
+  static std::string which, model = "planar";
   auto* cmd = app.add_subcommand("schema", "print the parameter table (name, type, unit, default, range, meaning)");
   cmd->add_option("struct", which, "vehicle | terrain | steady-case | scenario")
       ->required()
       ->check(CLI::IsMember({"vehicle", "terrain", "steady-case", "scenario"}));
+  cmd->add_option("--model", model, "with scenario: the transient model whose scenario schema to print (planar, ride)");
   cmd->callback([] {
     using namespace trackdyn;
     const auto rows = which == "vehicle"      ? schema::describe<Vehicle>()
                       : which == "terrain"    ? schema::describe<Terrain>()
-                      : which == "scenario"   ? schema::describe<dynamics::Scenario>()
+                      : which == "scenario"   ? analysis::model_entry(model).describe()
                                               : schema::describe<steady::SteadyCase>();
     fmt::print("{}", schema::markdown_table(rows));
   });

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates docs/parameters.md from the parameter schemas (the single source of truth).
+# Regenerates docs/parameters.md (from the parameter schemas) and docs/columns.md (from the models'
+# declared outputs): the single sources of truth. Tests fail when a page and the code disagree.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${1:-$here/build/trackdyn}"
@@ -14,4 +15,29 @@ bin="${1:-$here/build/trackdyn}"
     echo
     "$bin" schema "$s"
   done
+  echo
+  echo "## scenario (model: ride)"
+  echo
+  "$bin" schema scenario --model ride
 } > "$here/docs/parameters.md"
+{
+  echo "# Output columns"
+  echo
+  echo "Every column of \`timeseries.csv\` (and every array of the Python \`run()\` result) comes from the"
+  echo "model's declared outputs; this page is generated from them by \`scripts/gen_docs.sh\` (also:"
+  echo "\`trackdyn columns SCENARIO\`). Empty CSV cells mean \"not defined here\" (a spin pole at infinity,"
+  echo "an engine torque of a drive without engine); modes are written as names. A test fails when this page"
+  echo "and the code disagree. The columns depend on the configuration: per-wheel columns follow the"
+  echo "number of road wheels, suspension columns exist only with \`load_transfer: suspension\`, drive-state"
+  echo "columns follow the drive."
+  for s in "brake_turn_kb1.3.yaml|planar model, Cletrac drive, 6 road wheels (examples/scenarios/brake_turn_kb1.3.yaml)|" \
+           "brake_turn_kb1.3.yaml|planar model with load_transfer: suspension and the bristle contact|--set load_transfer=suspension --set contact.model=bristle" \
+           "ride_grade_e_sandy_loam_60kmh.yaml|ride model (examples/scenarios/ride_grade_e_sandy_loam_60kmh.yaml)|"; do
+    IFS='|' read -r file title sets <<< "$s"
+    echo
+    echo "## $title"
+    echo
+    # shellcheck disable=SC2086
+    "$bin" columns "$here/examples/scenarios/$file" $sets
+  done
+} > "$here/docs/columns.md"

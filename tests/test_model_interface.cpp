@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "trackdyn/analysis/registry.hpp"
 #include "trackdyn/contact/bristle.hpp"
@@ -186,5 +188,26 @@ TEST(Integrators, CvodeAgreesWithDopri5OnTheStiffStartAndTheBrakeTurn) {
     ASSERT_EQ(a.events.size(), b.events.size()) << f;
     for (std::size_t k = 0; k < a.events.size(); ++k) EXPECT_NEAR(a.events[k].t, b.events[k].t, 1e-3) << f;
     EXPECT_LT(b.stats.rhs_evaluations, a.stats.rhs_evaluations) << f;
+  }
+}
+
+TEST(Docs, ColumnDictionaryIsGeneratedFromTheDeclaredOutputs) {
+  // docs/columns.md must list exactly the declared outputs (regenerate with scripts/gen_docs.sh).
+  std::ifstream f(TRACKDYN_EXAMPLES_DIR "/../docs/columns.md");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string page = ss.str();
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"brake_turn_kb1.3.yaml", {}},
+      {"brake_turn_kb1.3.yaml", {"load_transfer=suspension", "contact.model=bristle"}},
+      {"ride_grade_e_sandy_loam_60kmh.yaml", {}}};
+  for (const auto& [file, sets] : cases) {
+    const auto prep = analysis::prepare_scenario(kScenarios + file, sets);
+    std::string table = "| column | unit | meaning |\n|---|---|---|\n| `t_s` | s | time |\n";
+    for (const auto& v : prep.model->output_variables()) {
+      EXPECT_EQ(v.doc.find('|'), std::string::npos) << v.name;
+      table += "| `" + v.name + "` | " + (v.unit == "mode" ? std::string("name") : v.unit) + " | " + v.doc + " |\n";
+    }
+    EXPECT_NE(page.find(table), std::string::npos) << file << ": docs/columns.md is out of date: run scripts/gen_docs.sh";
   }
 }

@@ -68,7 +68,7 @@ PlanarModel::PlanarModel(PlanarVehicle vehicle, std::shared_ptr<const driveline:
               {"u_mps", "m/s", "CoG velocity, body x (forward)"},
               {"v_mps", "m/s", "CoG velocity, body y (left)"},
               {"yaw_rate_radps", "rad/s", "yaw rate, + counter-clockwise"},
-              {"side_slip_deg", "deg", "CoG side-slip angle atan(v/|u|)"},
+              {"side_slip_deg", "deg", "CoG side-slip angle atan(v / abs(u))"},
               {"speed_mps", "m/s", "CoG speed"},
               {"ax_mps2", "m/s^2", "CoG acceleration, body x (inertial)"},
               {"ay_mps2", "m/s^2", "CoG acceleration, body y (inertial)"}};
