@@ -4,10 +4,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <charconv>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <map>
 #include <numbers>
 
 namespace trackdyn::cli {
@@ -24,7 +30,7 @@ double to_number(const std::string& s, const std::string& option) {
 }
 }  // namespace
 
-std::vector<double> parse_values(const std::string& text, const std::string& option) {
+std::vector<double> parse_values(const std::string& text, const std::string& option, std::size_t max_count) {
   std::vector<double> out;
   if (text.find(':') != std::string::npos) {
     const auto a = text.find(':'), b = text.find(':', a + 1);
@@ -34,7 +40,9 @@ std::vector<double> parse_values(const std::string& text, const std::string& opt
     if (!(step > 0) || to < from)
       throw UsageError(fmt::format("option {}: expected FROM <= TO and STEP > 0, got '{}'", option, text));
     const double count = std::floor((to - from) / step + 1e-9);
-    if (count > 1e7) throw UsageError(fmt::format("option {}: more than 10^7 values in '{}'", option, text));
+    if (!(count + 1.0 <= static_cast<double>(max_count)))
+      throw UsageError(fmt::format("option {}: '{}' gives {:.0f} cases, above the limit of {} (raise it with --max-cases N)",
+                                   option, text, count + 1.0, max_count));
     for (long i = 0; i <= static_cast<long>(count); ++i) out.push_back(from + static_cast<double>(i) * step);
     return out;
   }
@@ -42,6 +50,8 @@ std::vector<double> parse_values(const std::string& text, const std::string& opt
   while (true) {
     const auto comma = text.find(',', start);
     out.push_back(to_number(text.substr(start, comma - start), option));
+    if (out.size() > max_count)
+      throw UsageError(fmt::format("option {}: more than {} values (raise the limit with --max-cases N)", option, max_count));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -51,10 +61,21 @@ std::vector<double> parse_values(const std::string& text, const std::string& opt
 double parse_gradient_deg(const std::string& text, const std::string& option) {
   if (!text.empty() && text.back() == '%') {
     const double pct = to_number(text.substr(0, text.size() - 1), option);
+    if (!(std::abs(pct) <= 1e6))
+      throw UsageError(fmt::format("option {}: expected a grade within +-1e6 %, got '{}'", option, text));
     return std::atan(pct / 100.0) * 180.0 / std::numbers::pi;
   }
   std::string s = text;
-  if (s.size() > 3 && s.ends_with("deg")) s.resize(s.size() - 3);
+  if (s == "0") return 0.0;  // level ground: the same in every unit
+  if (!(s.size() > 3 && s.ends_with("deg"))) {
+    double bare = 0;
+    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), bare);
+    if (ec == std::errc() && p == s.data() + s.size())
+      throw UsageError(fmt::format("option {}: '{}' needs a unit: write {}% (rise over run) or {}deg", option, text,
+                                   text, text));
+    throw UsageError(fmt::format("option {}: expected a slope such as 5% or 3deg, got '{}'", option, text));
+  }
+  s.resize(s.size() - 3);
   const double deg = to_number(s, option);
   if (!(std::abs(deg) < 90.0))
     throw UsageError(fmt::format("option {}: expected a slope in (-90, 90) deg, got '{}'", option, text));
@@ -71,13 +92,115 @@ OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
 void OutputDir::write(const std::string& name, const std::string& content) const {
   const fs::path final_path = dir_ / name;
   const fs::path tmp = dir_ / (name + ".tmp");
+  register_temp_file(tmp);
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     f << content;
     f.close();
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+    if (!f) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      unregister_temp_file(tmp);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
   }
   fs::rename(tmp, final_path);
+  unregister_temp_file(tmp);
+}
+
+namespace {
+// Slots written by the main thread, read by the signal handler: a slot's path is complete before its
+// flag is set (release), and cleared only after the flag is reset.
+constexpr std::size_t kTempSlots = 64, kTempPathMax = 4096;
+struct TempSlot {
+  std::atomic<bool> used{false};
+  std::array<char, kTempPathMax> path{};
+};
+std::array<TempSlot, kTempSlots> g_temp;
+
+extern "C" void remove_temp_files_and_reraise(int sig) {
+  for (auto& slot : g_temp)
+    if (slot.used.load(std::memory_order_acquire)) unlink(slot.path.data());
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+}  // namespace
+
+void register_temp_file(const fs::path& path) {
+  const std::string s = fs::absolute(path).string();
+  if (s.size() >= kTempPathMax) return;
+  for (auto& slot : g_temp) {
+    if (slot.used.load(std::memory_order_relaxed)) continue;
+    std::memcpy(slot.path.data(), s.c_str(), s.size() + 1);
+    slot.used.store(true, std::memory_order_release);
+    return;
+  }
+}
+
+void unregister_temp_file(const fs::path& path) {
+  const std::string s = fs::absolute(path).string();
+  for (auto& slot : g_temp)
+    if (slot.used.load(std::memory_order_relaxed) && s == slot.path.data()) {
+      slot.used.store(false, std::memory_order_release);
+      return;
+    }
+}
+
+void install_signal_cleanup() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction sa {};
+    sa.sa_handler = remove_temp_files_and_reraise;
+    sigemptyset(&sa.sa_mask);
+    sigaction(sig, &sa, nullptr);
+  }
+}
+
+std::vector<std::string> unique_output_names(const std::vector<std::string>& inputs) {
+  std::vector<fs::path> paths;
+  std::vector<std::vector<std::string>> parents;  // parent folder names, nearest first
+  for (const auto& in : inputs) {
+    paths.push_back(fs::absolute(in).lexically_normal());
+    std::vector<std::string> names;
+    for (const auto& part : paths.back().parent_path()) {
+      const std::string n = part.string();
+      if (!n.empty() && n != "/") names.push_back(n);
+    }
+    std::reverse(names.begin(), names.end());
+    parents.push_back(std::move(names));
+  }
+  // Name with `depth` parent folders; grow the depth of every clashing name until none clash.
+  std::vector<std::size_t> depth(paths.size(), 0);
+  auto name_of = [&](std::size_t i) {
+    std::string n;
+    const std::size_t d = std::min(depth[i], parents[i].size());
+    for (std::size_t k = d; k-- > 0;) n += parents[i][k] + "_";
+    return n + paths[i].stem().string();
+  };
+  for (int round = 0; round < 64; ++round) {
+    std::map<std::string, std::vector<std::size_t>> by_name;
+    for (std::size_t i = 0; i < paths.size(); ++i) by_name[name_of(i)].push_back(i);
+    bool grew = false;
+    for (const auto& [n, idx] : by_name) {
+      if (idx.size() < 2) continue;
+      for (std::size_t i : idx) {  // one more parent folder, unless the path has no more
+        const std::string before = name_of(i);
+        ++depth[i];
+        if (name_of(i) != before) grew = true;
+        else --depth[i];
+      }
+    }
+    if (!grew) break;
+  }
+  std::vector<std::string> out;
+  std::map<std::string, int> used;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const std::string base = name_of(i);
+    std::string n = base;
+    for (int k = 2; used.count(n); ++k) n = base + "_" + std::to_string(k);
+    used[n] = 1;
+    out.push_back(n);
+  }
+  return out;
 }
 
 int run_python_script(const std::string& script, const std::vector<std::string>& args) {

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the CLI's subcommands: value lists, units in option values, output files.
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -16,10 +17,29 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// "1.3:7.5:0.1" (inclusive range), "1.5,2,3" (list) or "2" (one value).
-std::vector<double> parse_values(const std::string& text, const std::string& option);
-// "5%" (rise over run), "3deg" or "3" (degrees) -> degrees.
+// Largest number of values a FROM:TO:STEP range (one case each) may expand to, unless raised
+// (steady --max-cases). 10^5 steady cases take about 60 MB and a few seconds.
+inline constexpr std::size_t kDefaultMaxCases = 100000;
+
+// "1.3:7.5:0.1" (inclusive range), "1.5,2,3" (list) or "2" (one value). The count is estimated before
+// any value is made; above `max_count` it is a UsageError naming the option and the limit.
+std::vector<double> parse_values(const std::string& text, const std::string& option,
+                                 std::size_t max_count = kDefaultMaxCases);
+// "5%" (rise over run) or "3deg" -> degrees. A bare number is a UsageError (5 could be % or deg).
 double parse_gradient_deg(const std::string& text, const std::string& option);
+
+// Temporary files that a signal (SIGINT, SIGTERM, SIGHUP) must remove before the process ends.
+// register_temp_file() before creating the file, unregister_temp_file() once it is renamed or removed.
+// Fixed capacity (64 paths of up to 4095 bytes); the handler only calls unlink(), then re-raises.
+void register_temp_file(const std::filesystem::path& path);
+void unregister_temp_file(const std::filesystem::path& path);
+// Installs the handler (once, from main).
+void install_signal_cleanup();
+
+// One output folder name per input file: its stem, or, where two inputs share a stem, the stem
+// prefixed with as many parent folders as needed to tell them apart ("a/x.yaml", "b/x.yaml" ->
+// "a_x", "b_x"); an identical path twice gets a numeric suffix. Names never collide.
+std::vector<std::string> unique_output_names(const std::vector<std::string>& inputs);
 
 // Writes files as name.tmp then renames, so no reader ever sees a half-written file.
 class OutputDir {

@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "trackdyn/io/json.hpp"
+#include "trackdyn/io/yaml.hpp"
 #include "trackdyn/steady/charts.hpp"
 #include "trackdyn/steady/skid_steer.hpp"
 
@@ -22,6 +23,8 @@ struct SteadyOptions {
   double speed = 1.0;
   std::vector<std::string> sets;
   bool plot = false, quiet = false;
+  bool out_given = false;  // --out was on the command line (an empty value is an error)
+  std::size_t max_cases = kDefaultMaxCases;
 };
 
 struct Column {
@@ -63,7 +66,7 @@ const std::vector<Column>& columns() {
 
 // The requested value (steer ratio or radius) stays visible in rows that failed.
 bool shown(const Column& c, const steady::SteadyResult& r, const steady::SteadyCase& in) {
-  if (r.ok() || c.always) return true;
+  if (r.computed() || c.always) return true;
   const std::string n = c.name;
   return (n == "steer_ratio" && in.steer_ratio) || (n == "radius_m" && in.radius_m);
 }
@@ -82,8 +85,9 @@ std::string to_csv(const std::vector<steady::SteadyResult>& rs, const std::vecto
   for (std::size_t i = 0; i < rs.size(); ++i) {
     fmt::format_to(std::back_inserter(out), "{}", steady::to_string(rs[i].status));
     for (const auto& c : columns()) {
-      if (shown(c, rs[i], cases[i])) fmt::format_to(std::back_inserter(out), ",{:.10g}", requested(c, rs[i], cases[i]));
-      else out.push_back(',');
+      const double x = shown(c, rs[i], cases[i]) ? requested(c, rs[i], cases[i]) : 0.0;
+      if (shown(c, rs[i], cases[i]) && std::isfinite(x)) fmt::format_to(std::back_inserter(out), ",{:.10g}", x);
+      else out.push_back(',');  // never inf/nan in a results file
     }
     out.push_back('\n');
   }
@@ -174,8 +178,17 @@ std::string charts_csv(const std::vector<steady::ChartRow>& rows, const char* he
   return fmt::to_string(out);
 }
 
+// Plausibility warnings of values given on the command line: printed, or errors with --strict.
+void report(const std::vector<schema::Warning>& warnings) {
+  for (const auto& w : warnings) {
+    if (io::load_policy().strict) throw ConfigError(w.file, w.field, w.message + ", an error with --strict");
+    if (io::load_policy().on_warning) io::load_policy().on_warning(w);
+  }
+}
+
 int run_steady(const SteadyOptions& o) {
   // Everything is read and validated before any file is written.
+  if (o.out_given && o.out_dir.empty()) throw UsageError("--out: expected a folder name, got an empty string");
   std::vector<std::string> vehicle_sets, terrain_sets;
   for (const auto& s : o.sets) {
     if (s.rfind("vehicle.", 0) == 0) vehicle_sets.push_back(s.substr(8));
@@ -183,6 +196,11 @@ int run_steady(const SteadyOptions& o) {
     else throw UsageError(fmt::format("--set {}: expected vehicle.<field>=value or terrain.<field>=value", s));
   }
   const Vehicle vehicle = load_vehicle(o.vehicle_file, vehicle_sets);
+  if (!vehicle_sets.empty()) {  // values changed by --set (the file's own are checked on reading)
+    auto ws = schema::plausibility_warnings(vehicle);
+    for (auto& w : ws) w.file = o.vehicle_file + " (--set)";
+    report(ws);
+  }
   Terrain terrain = o.terrain_file.empty() ? default_hard_ground() : load_terrain(o.terrain_file);
   if (o.mu) terrain_sets.push_back(fmt::format("friction_coefficient={}", *o.mu));
   if (o.srr) terrain_sets.push_back(fmt::format("specific_rolling_resistance={}", *o.srr));
@@ -195,6 +213,11 @@ int run_steady(const SteadyOptions& o) {
       throw ConfigError(o.terrain_file.empty() ? "command line" : o.terrain_file, "terrain." + e.field(), e.problem());
     }
   }
+  if (!terrain_sets.empty()) {
+    auto ws = schema::plausibility_warnings(terrain);
+    for (auto& w : ws) w.file = "command line (--mu/--srr/--set)", w.field = "terrain." + w.field;
+    report(ws);
+  }
   if (o.steer_ratio.empty() == o.radius.empty()) throw UsageError("give exactly one of --steer-ratio and --radius");
   steady::SteadyCase base;
   base.speed_mps = o.speed;
@@ -203,14 +226,28 @@ int run_steady(const SteadyOptions& o) {
   base.available_power_kW = o.power_kW;
   std::vector<steady::SteadyCase> cases;
   const bool by_ratio = !o.steer_ratio.empty();
-  for (double x : parse_values(by_ratio ? o.steer_ratio : o.radius, by_ratio ? "--steer-ratio" : "--radius")) {
+  for (double x : parse_values(by_ratio ? o.steer_ratio : o.radius, by_ratio ? "--steer-ratio" : "--radius", o.max_cases)) {
     steady::SteadyCase c = base;
     (by_ratio ? c.steer_ratio : c.radius_m) = x;
     cases.push_back(c);
   }
+  {
+    auto ws = schema::plausibility_warnings(base);
+    for (auto& w : ws) w.file = "command line", w.field = "--" + w.field;
+    report(ws);
+  }
+  // The model's own checks name the file the offending value came from.
+  std::optional<steady::Model> model;
+  try {
+    model.emplace(vehicle, terrain);
+  } catch (const ConfigError& e) {
+    const bool in_terrain = e.field().rfind("terrain.", 0) == 0;
+    throw ConfigError(in_terrain ? (o.terrain_file.empty() ? "command line (--mu/--set)" : o.terrain_file) : o.vehicle_file,
+                      e.field(), e.problem());
+  }
   std::vector<steady::SteadyResult> results;
   try {
-    results = steady::solve_batch(vehicle, terrain, cases);
+    results = model->solve_batch(cases);
   } catch (const ConfigError& e) {  // a case value out of range: name the option
     throw UsageError(fmt::format("command line: {} ({})", e.problem(), e.field()));
   }
@@ -246,9 +283,23 @@ int run_steady(const SteadyOptions& o) {
   } else if (o.plot) {
     throw UsageError("--plot needs --out DIR");
   }
+  std::map<std::string, std::size_t> not_ok;
+  std::size_t n_bad = 0;
+  const steady::SteadyResult* first_bad = nullptr;
   for (const auto& r : results)
-    if (!r.ok()) return kImpossible;
-  return kOk;
+    if (!r.ok()) {
+      ++not_ok[steady::to_string(r.status)];
+      ++n_bad;
+      if (!first_bad) first_bad = &r;
+    }
+  if (n_bad == 0) return kOk;
+  if (o.quiet) {  // the table is not shown: say on stderr why the exit code is not 0
+    std::string list;
+    for (const auto& [status, n] : not_ok) list += fmt::format("{}{} {}", list.empty() ? "" : ", ", n, status);
+    fmt::print(stderr, "trackdyn: {} of {} cases not ok ({}); first: {}\n", n_bad, results.size(), list,
+               first_bad->message);
+  }
+  return kImpossible;
 }
 }  // namespace
 
@@ -266,10 +317,15 @@ void add_steady_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--accel", o->accel, "longitudinal acceleration in m/s^2");
   cmd->add_option("--power-kW", o->power_kW, "prescribed sprocket power in kW: solve the acceleration it supports");
   cmd->add_option("--set", o->sets, "override a parameter: vehicle.<path>=value or terrain.<path>=value");
-  cmd->add_option("--out", o->out_dir, "write steady.csv and steady.json to this folder");
+  auto* out_opt = cmd->add_option("--out", o->out_dir, "write steady.csv and steady.json to this folder");
+  cmd->add_option("--max-cases", o->max_cases,
+                  fmt::format("refuse sweeps of more cases than this (default {})", kDefaultMaxCases));
   cmd->add_flag("--plot", o->plot, "also write PNG plots (needs --out)");
   cmd->add_flag("--quiet,-q", o->quiet, "no table on stdout");
-  cmd->callback([o, &exit_code] { exit_code = run_steady(*o); });
+  cmd->callback([o, out_opt, &exit_code] {
+    o->out_given = out_opt->count() > 0;
+    exit_code = run_steady(*o);
+  });
 }
 
 }  // namespace trackdyn::cli

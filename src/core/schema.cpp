@@ -66,6 +66,33 @@ std::string range_violation(double value, const Spec& spec) {
                      unit, num(value));
 }
 
+std::string describe_plausible(const Spec& spec) {
+  const bool lo = std::isfinite(spec.plausible_min), hi = std::isfinite(spec.plausible_max);
+  if (lo && hi) return fmt::format("[{}, {}]", num(spec.plausible_min), num(spec.plausible_max));
+  if (lo) return fmt::format(">= {}", num(spec.plausible_min));
+  if (hi) return fmt::format("<= {}", num(spec.plausible_max));
+  return {};
+}
+
+std::string plausibility_violation(double value, const Spec& spec) {
+  if (!(value < spec.plausible_min) && !(value > spec.plausible_max)) return {};
+  if (spec.zero_is_unset && value == 0.0) return {};
+  const std::string_view unit = spec.unit == "-" ? std::string_view() : spec.unit;
+  return fmt::format("value {}{}{} is outside the plausible range {}{}{} (check the unit)",
+                     num(value), unit.empty() ? "" : " ", unit, describe_plausible(spec), unit.empty() ? "" : " ", unit);
+}
+
+std::string Warning::text() const {
+  std::string msg;
+  if (!file.empty()) msg += file + ": ";
+  if (!field.empty()) msg += "field '" + field + "': ";
+  return msg + message;
+}
+
+void PlausibilityChecker::field(std::string_view name, double& v, const Spec& spec) {
+  if (auto why = plausibility_violation(v, spec); !why.empty()) warnings.push_back({{}, path_.at(name), why});
+}
+
 // ---- Validator ----
 void Validator::field(std::string_view name, double& v, const Spec& spec) {
   if (auto why = range_violation(v, spec); !why.empty()) throw ConfigError({}, path_.at(name), why);
@@ -134,7 +161,8 @@ void Describer::add(std::string_view name, std::string type, const Spec& spec, s
   const bool numeric = type == "number" || type == "integer" || type == "list of numbers";
   rows.push_back({path_.at(name), std::move(type), std::string(spec.unit),
                   spec.required ? std::string("required") : std::move(default_value),
-                  numeric ? describe_range(spec) : std::string(), std::string(spec.doc)});
+                  numeric ? describe_range(spec) : std::string(), std::string(spec.doc),
+                  numeric ? describe_plausible(spec) : std::string()});
 }
 void Describer::field(std::string_view name, double& v, const Spec& spec) { add(name, "number", spec, num(v)); }
 void Describer::field(std::string_view name, int& v, const Spec& spec) { add(name, "integer", spec, std::to_string(v)); }
@@ -171,10 +199,11 @@ std::string markdown_table(const std::vector<DocRow>& rows) {
     }
     return out;
   };
-  std::string out = "| parameter | type | unit | default | valid range | meaning |\n|---|---|---|---|---|---|\n";
+  std::string out =
+      "| parameter | type | unit | default | valid range | plausible range | meaning |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
-    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", r.path, cell(r.type), cell(r.unit), cell(r.default_value),
-                       cell(r.range), cell(r.doc));
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", r.path, cell(r.type), cell(r.unit),
+                       cell(r.default_value), cell(r.range), cell(r.plausible), cell(r.doc));
   return out;
 }
 

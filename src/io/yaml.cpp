@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 
 namespace trackdyn::io {
 
@@ -42,11 +46,139 @@ double to_double(const YAML::Node& n, const std::string& path, const schema::Spe
 }
 }  // namespace
 
+LoadPolicy& load_policy() {
+  static LoadPolicy policy;
+  return policy;
+}
+
+namespace {
+std::string syntax_error(const YAML::Mark& m, const std::string& what) {
+  if (m.line < 0) return "not valid YAML: " + what;
+  return fmt::format("not valid YAML (line {}, column {}): {}", m.line + 1, m.column + 1, what);
+}
+
+// yaml-cpp ends a quoted scalar at the end of the stream without complaint, so an unterminated quote
+// swallows the rest of the file. A quoted scalar must find its closing quote in the raw text.
+bool quote_closed(const std::string& text, std::size_t pos) {
+  if (pos >= text.size()) return true;
+  const char q = text[pos];
+  if (q != '"' && q != '\'') return true;  // plain or block scalar
+  for (std::size_t i = pos + 1; i < text.size(); ++i) {
+    if (q == '"' && text[i] == '\\') {
+      ++i;
+      continue;
+    }
+    if (text[i] == q) {
+      if (q == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {  // '' is an escaped quote
+        ++i;
+        continue;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string key_path(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+// Duplicate keys (yaml-cpp keeps the first silently), unterminated quotes, anchors/aliases to
+// mappings (which would let a small file expand exponentially) are all rejected here.
+void check_tree(const YAML::Node& n, const std::string& text, const std::string& label, const std::string& path,
+                int depth) {
+  if (depth > 64) throw ConfigError(label, path, "nested more than 64 levels deep");
+  if (n.IsScalar()) {
+    const auto m = n.Mark();
+    if (n.Tag() == "!" && m.pos >= 0 && !quote_closed(text, static_cast<std::size_t>(m.pos)))
+      throw ConfigError(label, path, syntax_error(m, "unterminated quoted string (no closing quote before the end of the file)"));
+    return;
+  }
+  if (n.IsSequence()) {
+    std::size_t i = 0;
+    for (const auto& e : n) check_tree(e, text, label, fmt::format("{}[{}]", path, i++), depth + 1);
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar()) throw ConfigError(label, path, syntax_error(kv.first.Mark(), "expected a plain text key"));
+    check_tree(kv.first, text, label, path, depth + 1);
+    const std::string key = kv.first.Scalar();
+    const auto [it, fresh] = seen.emplace(key, kv.first.Mark());
+    if (!fresh)
+      throw ConfigError(label, key_path(path, key),
+                        fmt::format("duplicate key: given on line {} and again on line {} (give it once)",
+                                    it->second.line + 1, kv.first.Mark().line + 1));
+    check_tree(kv.second, text, label, key_path(path, key), depth + 1);
+  }
+}
+
+YAML::Node parse_document(const std::string& text, const std::string& label) {
+  if (text.size() > load_policy().max_file_bytes)
+    throw UnreadableFile(label, {},
+                         fmt::format("{} bytes is above the size limit of {} bytes for a YAML input (--max-yaml-bytes)",
+                                     text.size(), load_policy().max_file_bytes));
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(label, {}, syntax_error(e.mark, e.msg));
+  }
+  if (docs.size() > 1) {
+    const auto m = docs[1].Mark();
+    throw ConfigError(label, {},
+                      m.line >= 0 ? fmt::format("a second YAML document starts near line {} (one document per file; "
+                                                "remove the '---' separator)", m.line + 1)
+                                  : std::string("more than one YAML document (one per file; remove the '---' separator)"));
+  }
+  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
+  check_tree(root, text, label, {}, 0);
+  return root;
+}
+
+// Reads a whole file without handing the path to yaml-cpp (whose stream reader throws a bare
+// basic_filebuf error on a directory and leaks on that path).
+std::string read_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw UnreadableFile(path, {}, "no such file");
+  if (fs::is_directory(st)) throw UnreadableFile(path, {}, "is a directory, expected a YAML file");
+  if (!fs::is_regular_file(st)) throw UnreadableFile(path, {}, "is not a regular file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw UnreadableFile(path, {}, "cannot read its size (" + ec.message() + ")");
+  if (size > load_policy().max_file_bytes)
+    throw UnreadableFile(path, {},
+                         fmt::format("{} bytes is above the size limit of {} bytes for a YAML file (--max-yaml-bytes)",
+                                     size, load_policy().max_file_bytes));
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw UnreadableFile(path, {}, "cannot open file (permission denied?)");
+  std::string text(static_cast<std::size_t>(size), '\0');
+  f.read(text.data(), static_cast<std::streamsize>(size));
+  if (f.bad() || static_cast<std::uintmax_t>(f.gcount()) != size) throw UnreadableFile(path, {}, "cannot read file");
+  return text;
+}
+}  // namespace
+
 struct YamlReader::Impl {
   std::string label;
   std::vector<Level> stack;
   schema::PathStack path;
   std::set<std::string> root_allowed;
+  std::vector<schema::Warning> warnings;
+
+  void plausible(double v, const std::string& p, const schema::Spec& spec) {
+    auto why = schema::plausibility_violation(v, spec);
+    if (why.empty()) return;
+    if (load_policy().strict) throw ConfigError({}, p, why + ", an error with --strict");
+    schema::Warning w{label, p, why};
+    if (load_policy().on_warning) load_policy().on_warning(w);
+    warnings.push_back(std::move(w));
+  }
+  double number(const YAML::Node& n, const std::string& p, const schema::Spec& spec) {
+    const double v = to_double(n, p, spec);
+    plausible(v, p, spec);
+    return v;
+  }
 
   Level& top() { return stack.back(); }
   // The value node for `name` in the current mapping (Null-typed when absent).
@@ -87,28 +219,16 @@ static std::unique_ptr<YamlReader::Impl> make_impl(YAML::Node root, const std::s
 }
 
 YamlReader YamlReader::from_file(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path, {}, "cannot open file");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path, {}, fmt::format("not valid YAML (line {}, column {}): {}", e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
-  return YamlReader(make_impl(root, path));
+  const std::string text = read_file(path);
+  return YamlReader(make_impl(parse_document(text, path), path));
 }
 
 YamlReader YamlReader::from_string(const std::string& text, const std::string& label) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(label, {}, fmt::format("not valid YAML (line {}, column {}): {}", e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
-  return YamlReader(make_impl(root, label));
+  return YamlReader(make_impl(parse_document(text, label), label));
 }
 
 const std::string& YamlReader::label() const { return impl_->label; }
+const std::vector<schema::Warning>& YamlReader::warnings() const { return impl_->warnings; }
 const schema::PathStack& YamlReader::path() const { return impl_->path; }
 
 bool YamlReader::has_key(const std::string& key) const {
@@ -138,7 +258,7 @@ void YamlReader::field(std::string_view name, double& v, const schema::Spec& spe
     if (spec.required) throw ConfigError({}, p, "missing required field (" + std::string(spec.doc) + ")");
     return;
   }
-  v = to_double(n, p, spec);
+  v = impl_->number(n, p, spec);
 }
 
 void YamlReader::field(std::string_view name, int& v, const schema::Spec& spec) {
@@ -150,6 +270,7 @@ void YamlReader::field(std::string_view name, int& v, const schema::Spec& spec) 
   }
   const double d = to_double(n, p, spec);
   if (d != std::floor(d) || std::abs(d) > 1e9) throw ConfigError({}, p, "expected an integer, got '" + n.Scalar() + "'");
+  impl_->plausible(d, p, spec);
   v = static_cast<int>(d);
 }
 
@@ -186,14 +307,15 @@ void YamlReader::field(std::string_view name, std::vector<double>& v, const sche
   }
   if (!n.IsSequence()) throw ConfigError({}, p, "expected a list of numbers, got " + scalar_text(n));
   std::vector<double> out;
-  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(to_double(n[i], fmt::format("{}[{}]", p, i), spec));
+  if (n.size() > 100000) throw ConfigError({}, p, fmt::format("expected at most 100000 numbers, got {}", n.size()));
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(impl_->number(n[i], fmt::format("{}[{}]", p, i), spec));
   v = std::move(out);
 }
 
 void YamlReader::field(std::string_view name, std::optional<double>& v, const schema::Spec& spec) {
   const auto n = impl_->get(name);
   if (!impl_->present(n)) return;
-  v = to_double(n, impl_->path.at(name), spec);
+  v = impl_->number(n, impl_->path.at(name), spec);
 }
 
 void YamlReader::enum_field(std::string_view name, std::string& token, std::span<const std::string_view> options,

@@ -262,6 +262,8 @@ const char* to_string(Status s) {
     case Status::NotSteerable: return "not_steerable";
     case Status::RadiusUnreachable: return "radius_unreachable";
     case Status::PowerBeyondSteering: return "power_beyond_steering_limit";
+    case Status::EnginePowerExceeded: return "engine_power_exceeded";
+    case Status::NumericalFailure: return "numerical_failure";
   }
   return "unknown";
 }
@@ -424,9 +426,42 @@ SteadyResult Model::solve_for_power(const SteadyCase& c) const {
   return r;
 }
 
+SteadyResult Model::finish(SteadyResult r) const {
+  const double numbers[] = {r.geometric_ratio, r.operating_condition, r.operating_condition_limit, r.speed_mps,
+                            r.acceleration_mps2};
+  const double computed[] = {r.tracks.beta_outer, r.tracks.beta_inner, r.tracks.force_outer, r.tracks.force_inner,
+                             r.tracks.moment_outer, r.tracks.moment_inner, r.normal_load_per_track_N, r.force_outer_N,
+                             r.force_inner_N, r.torque_outer_Nm, r.torque_inner_Nm, r.steer_ratio, r.radius_m,
+                             r.yaw_rate_radps, r.sprocket_speed_outer_radps, r.sprocket_speed_inner_radps,
+                             r.slip_factor, r.power_regenerative_W, r.power_non_regenerative_W, r.power_required_W,
+                             r.lateral_acceleration_mps2};
+  bool finite = true;
+  for (double x : numbers) finite = finite && std::isfinite(x);
+  if (r.ok())
+    for (double x : computed) finite = finite && std::isfinite(x);
+  if (!finite) {
+    SteadyResult bad;
+    bad.status = Status::NumericalFailure;
+    bad.message = "a derived quantity is not finite (inputs at the edge of the floating-point range)";
+    bad.geometric_ratio = std::isfinite(c_) ? c_ : 0.0;
+    bad.operating_condition_limit = std::isfinite(limit_) ? limit_ : 0.0;
+    bad.speed_mps = std::isfinite(r.speed_mps) ? r.speed_mps : 0.0;
+    bad.acceleration_mps2 = std::isfinite(r.acceleration_mps2) ? r.acceleration_mps2 : 0.0;
+    return bad;
+  }
+  const double engine_W = vehicle_.driveline.engine_power_kW * 1e3;
+  if (r.ok() && engine_W > 0.0 && r.power_required_W > engine_W * (1.0 + 1e-12)) {
+    r.status = Status::EnginePowerExceeded;
+    r.message = fmt::format("the turn needs {:.1f} kW at the sprockets, more than the engine's {:g} kW "
+                            "(vehicle driveline.engine_power_kW)",
+                            r.power_required_W / 1e3, vehicle_.driveline.engine_power_kW);
+  }
+  return r;
+}
+
 SteadyResult Model::solve(const SteadyCase& c) const {
   schema::validate(c);
-  return c.available_power_kW ? solve_for_power(c) : evaluate(c, c.acceleration_mps2);
+  return finish(c.available_power_kW ? solve_for_power(c) : evaluate(c, c.acceleration_mps2));
 }
 
 SteadyResult solve(const Vehicle& vehicle, const Terrain& terrain, const SteadyCase& c) {
@@ -447,7 +482,8 @@ std::vector<SteadyResult> Model::solve_batch(std::span<const SteadyCase> cases) 
   }
   std::vector<SteadyResult> out;
   out.reserve(cases.size());
-  for (const auto& c : cases) out.push_back(c.available_power_kW ? solve_for_power(c) : evaluate(c, c.acceleration_mps2));
+  for (const auto& c : cases)
+    out.push_back(finish(c.available_power_kW ? solve_for_power(c) : evaluate(c, c.acceleration_mps2)));
   return out;
 }
 

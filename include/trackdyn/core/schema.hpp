@@ -26,6 +26,17 @@ struct Spec {
   bool min_open = false;  // true: value must be > min, else >= min
   bool max_open = false;  // true: value must be < max, else <= max
   bool required = false;  // true: no default, the file must give it
+  // Plausible range: values inside the valid range but outside this one are accepted with a warning
+  // (a typo such as mm for m, or a unit slip); `--strict` makes the warning an error.
+  double plausible_min = -kInf;
+  double plausible_max = kInf;
+  bool zero_is_unset = false;  // 0 means "not given" and is never implausible
+};
+
+// A value that is valid but implausible (outside Spec::plausible_min/max), or another non-fatal remark.
+struct Warning {
+  std::string file, field, message;
+  std::string text() const;  // "file: field 'a.b': message"
 };
 
 template <class E>
@@ -38,6 +49,10 @@ struct Choice {
 std::string describe_range(const Spec& spec);
 // Empty when `value` satisfies spec, else what was expected.
 std::string range_violation(double value, const Spec& spec);
+// "[0.3, 6]" or "" when the spec gives no plausible range.
+std::string describe_plausible(const Spec& spec);
+// Empty when `value` is inside the plausible range, else "value 1716 m is outside the plausible range ...".
+std::string plausibility_violation(double value, const Spec& spec);
 
 // Passed to a struct's optional `check(const Context&) const` for checks across fields.
 class Context {
@@ -145,6 +160,44 @@ class Validator : public ArchiveBase<Validator> {
   PathStack path_;
 };
 
+// Collects plausibility warnings of an in-memory struct (values set from the command line, --set).
+class PlausibilityChecker : public ArchiveBase<PlausibilityChecker> {
+ public:
+  void field(std::string_view name, double& v, const Spec& spec);
+  void field(std::string_view name, int& v, const Spec& spec) {
+    double d = v;
+    field(name, d, spec);
+  }
+  void field(std::string_view name, bool&, const Spec&) { (void)name; }
+  void field(std::string_view name, std::string&, const Spec&) { (void)name; }
+  void field(std::string_view name, std::vector<double>& v, const Spec& spec) {
+    for (double& x : v) field(name, x, spec);
+  }
+  void field(std::string_view name, std::optional<double>& v, const Spec& spec) {
+    if (v) field(name, *v, spec);
+  }
+  void enum_field(std::string_view, std::string&, std::span<const std::string_view>, const Spec&) {}
+  void enter(std::string_view name, std::string_view, bool) { path_.push(name); }
+  void leave() { path_.pop(); }
+  bool has_group(std::string_view, bool present) const { return present; }
+  const PathStack& path() const { return path_; }
+  template <class T>
+  void check_group(const T&) {}
+  std::vector<Warning> warnings;
+
+ private:
+  PathStack path_;
+};
+
+template <class T>
+std::vector<Warning> plausibility_warnings(const T& value, const std::string& prefix = {}) {
+  T copy = value;
+  PlausibilityChecker c;
+  if (!prefix.empty()) c.enter(prefix, {}, true);
+  copy.visit(c);
+  return c.warnings;
+}
+
 // Applies one `dotted.path=value` override (the CLI's --set).
 class Setter : public ArchiveBase<Setter> {
  public:
@@ -179,6 +232,7 @@ class Setter : public ArchiveBase<Setter> {
 // One row of the parameter table in docs/ (and `trackdyn schema`).
 struct DocRow {
   std::string path, type, unit, default_value, range, doc;
+  std::string plausible = {};  // plausible range (warning outside), empty when none
 };
 
 class Describer : public ArchiveBase<Describer> {

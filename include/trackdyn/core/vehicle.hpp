@@ -16,9 +16,9 @@ struct CentreOfGravity {
 
   template <class V>
   void visit(V& v) {
-    v.field("x_m", x_m, {.unit = "m", .doc = "CoG ahead of the contact-patch centre (+ forward)"});
-    v.field("y_m", y_m, {.unit = "m", .doc = "CoG to the left of the vehicle centre-line"});
-    v.field("height_m", height_m, {.unit = "m", .doc = "CoG height above the ground", .min = 0.0});
+    v.field("x_m", x_m, {.unit = "m", .doc = "CoG ahead of the contact-patch centre (+ forward)", .min = -1e3, .max = 1e3, .plausible_min = -5.0, .plausible_max = 5.0});
+    v.field("y_m", y_m, {.unit = "m", .doc = "CoG to the left of the vehicle centre-line", .min = -1e3, .max = 1e3, .plausible_min = -3.0, .plausible_max = 3.0});
+    v.field("height_m", height_m, {.unit = "m", .doc = "CoG height above the ground", .min = 0.0, .max = 1e3, .plausible_min = 0.1, .plausible_max = 5.0});
   }
 };
 
@@ -28,10 +28,10 @@ struct RoadWheels {
 
   template <class V>
   void visit(V& v) {
-    v.field("count", count, {.doc = "road (support) wheels per track", .min = 2, .max = 200});
+    v.field("count", count, {.doc = "road (support) wheels per track", .min = 2, .max = 200, .plausible_min = 2, .plausible_max = 16});
     v.field("positions_m", positions_m,
             {.unit = "m", .doc = "wheel positions from the contact centre, + forward, rear to front; "
-                                 "empty = evenly spaced from -contact_length/2 to +contact_length/2"});
+                                 "empty = evenly spaced from -contact_length/2 to +contact_length/2", .min = -1e4, .max = 1e4, .plausible_min = -10.0, .plausible_max = 10.0});
   }
 };
 
@@ -47,19 +47,16 @@ struct Track {
   template <class V>
   void visit(V& v) {
     v.field("contact_length_m", contact_length_m,
-            {.unit = "m", .doc = "ground-contact length of one track (2L)", .min = 0.0, .min_open = true, .required = true});
+            {.unit = "m", .doc = "ground-contact length of one track (2L)", .min = 0.0, .max = 1e4, .min_open = true, .required = true, .plausible_min = 0.3, .plausible_max = 12.0});
     v.field("gauge_m", gauge_m,
-            {.unit = "m", .doc = "distance between the track centre-lines (2C)", .min = 0.0, .min_open = true, .required = true});
+            {.unit = "m", .doc = "distance between the track centre-lines (2C)", .min = 0.0, .max = 1e4, .min_open = true, .required = true, .plausible_min = 0.3, .plausible_max = 6.0});
     v.field("sprocket_radius_m", sprocket_radius_m,
-            {.unit = "m", .doc = "sprocket pitch radius (torque = track force x radius)", .min = 0.0, .min_open = true,
-             .required = true});
-    v.field("shoe_width_m", shoe_width_m, {.unit = "m", .doc = "track shoe width (informative)", .min = 0.0});
+            {.unit = "m", .doc = "sprocket pitch radius (torque = track force x radius)", .min = 0.0, .max = 1e3, .min_open = true, .required = true, .plausible_min = 0.05, .plausible_max = 1.5});
+    v.field("shoe_width_m", shoe_width_m, {.unit = "m", .doc = "track shoe width (informative)", .min = 0.0, .max = 1e3, .plausible_min = 0.05, .plausible_max = 2.0, .zero_is_unset = true});
     v.field("front_track_angle_deg", front_track_angle_deg,
-            {.unit = "deg", .doc = "angle between ground and the free track span at the front", .min = 0.0, .max = 90.0,
-             .max_open = true});
+            {.unit = "deg", .doc = "angle between ground and the free track span at the front", .min = 0.0, .max = 90.0, .max_open = true, .plausible_max = 60.0});
     v.field("rear_track_angle_deg", rear_track_angle_deg,
-            {.unit = "deg", .doc = "angle between ground and the free track span at the rear", .min = 0.0, .max = 90.0,
-             .max_open = true});
+            {.unit = "deg", .doc = "angle between ground and the free track span at the rear", .min = 0.0, .max = 90.0, .max_open = true, .plausible_max = 60.0});
     v.group("road_wheels", road_wheels);
   }
   void check(const schema::Context& ctx) const;
@@ -79,7 +76,7 @@ struct Driveline {
              {{"regenerative", SteeringPower::Regenerative}, {"non_regenerative", SteeringPower::NonRegenerative}},
              {.doc = "steering transmission: regenerative (inner-track power returned) or not (dissipated in brakes)"});
     v.field("engine_power_kW", engine_power_kW,
-            {.unit = "kW", .doc = "power available at the sprockets (0 = not given)", .min = 0.0});
+            {.unit = "kW", .doc = "power available at the sprockets (0 = not given)", .min = 0.0, .max = 1e6, .plausible_min = 5.0, .plausible_max = 3000.0, .zero_is_unset = true});
   }
 };
 
@@ -96,17 +93,17 @@ struct Suspension {
   template <class V>
   void visit(V& v) {
     v.field("heave_stiffness_N_per_m", heave_stiffness_N_per_m,
-            {.unit = "N/m", .doc = "vertical stiffness between hull and one track", .min = 0.0, .min_open = true, .required = true});
+            {.unit = "N/m", .doc = "vertical stiffness between hull and one track", .min = 0.0, .max = 1e12, .min_open = true, .required = true, .plausible_min = 1e4, .plausible_max = 1e8});
     v.field("heave_damping_Ns_per_m", heave_damping_Ns_per_m,
-            {.unit = "N s/m", .doc = "vertical damping between hull and one track", .min = 0.0, .required = true});
+            {.unit = "N s/m", .doc = "vertical damping between hull and one track", .min = 0.0, .max = 1e12, .required = true, .plausible_max = 1e6});
     v.field("pitch_stiffness_Nm_per_rad", pitch_stiffness_Nm_per_rad,
-            {.unit = "N m/rad", .doc = "pitch stiffness between hull and one track", .min = 0.0, .min_open = true, .required = true});
+            {.unit = "N m/rad", .doc = "pitch stiffness between hull and one track", .min = 0.0, .max = 1e12, .min_open = true, .required = true, .plausible_min = 1e3, .plausible_max = 1e9});
     v.field("pitch_damping_Nms_per_rad", pitch_damping_Nms_per_rad,
-            {.unit = "N m s/rad", .doc = "pitch damping between hull and one track", .min = 0.0, .required = true});
+            {.unit = "N m s/rad", .doc = "pitch damping between hull and one track", .min = 0.0, .max = 1e12, .required = true, .plausible_max = 1e7});
     v.field("roll_radius_of_gyration_m", roll_radius_of_gyration_m,
-            {.unit = "m", .doc = "hull radius of gyration about its longitudinal axis", .min = 0.0, .min_open = true, .required = true});
+            {.unit = "m", .doc = "hull radius of gyration about its longitudinal axis", .min = 0.0, .max = 1e3, .min_open = true, .required = true, .plausible_min = 0.1, .plausible_max = 10.0});
     v.field("pitch_radius_of_gyration_m", pitch_radius_of_gyration_m,
-            {.unit = "m", .doc = "hull radius of gyration about its lateral axis", .min = 0.0, .min_open = true, .required = true});
+            {.unit = "m", .doc = "hull radius of gyration about its lateral axis", .min = 0.0, .max = 1e3, .min_open = true, .required = true, .plausible_min = 0.1, .plausible_max = 10.0});
   }
 };
 
@@ -124,9 +121,9 @@ struct Vehicle {
   void visit(V& v) {
     v.field("name", name, {.doc = "display name"});
     v.field("source", source, {.doc = "provenance of the data (cite, or mark values as assumed)"});
-    v.field("mass_kg", mass_kg, {.unit = "kg", .doc = "vehicle mass", .min = 0.0, .min_open = true, .required = true});
+    v.field("mass_kg", mass_kg, {.unit = "kg", .doc = "vehicle mass", .min = 0.0, .max = 1e8, .min_open = true, .required = true, .plausible_min = 100.0, .plausible_max = 2e5});
     v.field("yaw_radius_of_gyration_m", yaw_radius_of_gyration_m,
-            {.unit = "m", .doc = "radius of gyration about the vertical axis through the CoG (0 = not given)", .min = 0.0});
+            {.unit = "m", .doc = "radius of gyration about the vertical axis through the CoG (0 = not given)", .min = 0.0, .max = 1e3, .plausible_min = 0.1, .plausible_max = 10.0, .zero_is_unset = true});
     v.group("cog", cog, "centre of gravity");
     v.group("track", track, "one track (both tracks are alike)");
     v.group("driveline", driveline, "driveline and steering transmission");

@@ -51,33 +51,27 @@ struct CletracParams {
     v.choice("turn", turn, {{"left", TurnSide::Left}, {"right", TurnSide::Right}},
              {.doc = "side of the steering brake that acts (= inner track of the turn)"});
     v.field("carrier_inertia_kgm2", carrier_inertia_kgm2,
-            {.unit = "kg m^2", .doc = "Jc: engine, transmission and brake drum inertia reduced to the carrier shaft",
-             .min = 0.0, .min_open = true, .required = true});
+            {.unit = "kg m^2", .doc = "Jc: engine, transmission and brake drum inertia reduced to the carrier shaft", .min = 0.0, .max = 1e9, .min_open = true, .required = true, .plausible_min = 0.1, .plausible_max = 1e4});
     v.field("brake_inertia_kgm2", brake_inertia_kgm2,
-            {.unit = "kg m^2", .doc = "Jb: transmission and brake drum inertia reduced to the brake shaft",
-             .min = 0.0, .min_open = true, .required = true});
+            {.unit = "kg m^2", .doc = "Jb: transmission and brake drum inertia reduced to the brake shaft", .min = 0.0, .max = 1e9, .min_open = true, .required = true, .plausible_min = 0.01, .plausible_max = 1e3});
     v.field("planetary_ratio", planetary_ratio,
-            {.doc = "Up = (w2 - wc)/(wb - wc), planetary speed ratio (zC zE)/(zD zF)", .min = 0.0, .max = 1.0,
-             .min_open = true, .max_open = true, .required = true});
+            {.doc = "Up = (w2 - wc)/(wb - wc), planetary speed ratio (zC zE)/(zD zF)", .min = 0.0001, .max = 1.0, .max_open = true, .required = true, .plausible_min = 0.05, .plausible_max = 0.95});
     v.field("engine_side_ratio", engine_side_ratio,
-            {.doc = "Um = engine speed / carrier speed (carrier torque = Um Mm)", .min = 0.0, .min_open = true,
-             .required = true});
+            {.doc = "Um = engine speed / carrier speed (carrier torque = Um Mm)", .min = 0.001, .max = 1e3, .required = true, .plausible_min = 0.2, .plausible_max = 20.0});
     v.field("track_side_ratio", track_side_ratio,
-            {.doc = "Ut = differential output speed / drive-wheel speed", .min = 0.0, .min_open = true, .required = true});
+            {.doc = "Ut = differential output speed / drive-wheel speed", .min = 0.001, .max = 1e3, .required = true, .plausible_min = 0.5, .plausible_max = 20.0});
     v.field("drive_wheel_radius_m", drive_wheel_radius_m,
             {.unit = "m", .doc = "r_d, (fictitious) drive-wheel radius: wheel torque = F_L r_d (absent: the vehicle's "
-                                 "sprocket radius)",
-             .min = 0.0, .min_open = true});
+                                 "sprocket radius)", .min = 0.0, .max = 1e3, .min_open = true, .plausible_min = 0.05, .plausible_max = 1.5});
     v.field("brake_factor", brake_factor,
-            {.doc = "kb: the brake torque applied is kb * brake_torque_Nm(t) (Gerbert & Olsson: Mb = kb Mbs)",
-             .min = 0.0, .min_open = true});
+            {.doc = "kb: the brake torque applied is kb * brake_torque_Nm(t) (Gerbert & Olsson: Mb = kb Mbs)", .min = 0.0, .max = 1e3, .min_open = true, .plausible_min = 0.5, .plausible_max = 3.0});
     v.group("engine_torque_Nm", engine_torque_Nm, "engine torque Mm(t), N m, + driving forward");
     v.group("brake_torque_Nm", brake_torque_Nm, "steering-brake torque Mb(t) >= 0, N m (before brake_factor)");
     v.choice("brake_law", brake_law, {{"lock_event", BrakeLaw::LockEvent}, {"regularised", BrakeLaw::Regularised}},
              {.doc = "lock_event: Coulomb brake that locks the drum at zero speed (events); regularised: smooth, no "
                      "events"});
     v.field("brake_regularisation_radps", brake_regularisation_radps,
-            {.unit = "rad/s", .doc = "w_reg of the regularised brake law", .min = 0.0, .min_open = true});
+            {.unit = "rad/s", .doc = "w_reg of the regularised brake law", .min = 0.0, .max = 1e3, .min_open = true, .plausible_min = 0.001, .plausible_max = 10.0});
   }
   void check(const schema::Context& ctx) const;
 };

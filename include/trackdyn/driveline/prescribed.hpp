@@ -21,8 +21,7 @@ struct PrescribedSpeedsParams {
     v.group("left_belt_speed_mps", left_belt_speed_mps, "left track belt speed v(t), m/s, + driving forward");
     v.group("right_belt_speed_mps", right_belt_speed_mps, "right track belt speed v(t), m/s, + driving forward");
     v.field("drive_wheel_radius_m", drive_wheel_radius_m,
-            {.unit = "m", .doc = "drive-wheel radius for the torque diagnostics (absent: the vehicle's sprocket radius)",
-             .min = 0.0, .min_open = true});
+            {.unit = "m", .doc = "drive-wheel radius for the torque diagnostics (absent: the vehicle's sprocket radius)", .min = 0.0, .max = 1e3, .min_open = true, .plausible_min = 0.05, .plausible_max = 1.5});
   }
 };
 
@@ -58,8 +57,7 @@ struct PrescribedTorquesParams {
     v.group("left_torque_Nm", left_torque_Nm, "left drive-wheel torque T(t), N m, + driving forward");
     v.group("right_torque_Nm", right_torque_Nm, "right drive-wheel torque T(t), N m, + driving forward");
     v.field("wheel_inertia_kgm2", wheel_inertia_kgm2,
-            {.unit = "kg m^2", .doc = "rotational inertia of one side's drive train, reduced to its drive wheel",
-             .min = 0.0, .min_open = true, .required = true});
+            {.unit = "kg m^2", .doc = "rotational inertia of one side's drive train, reduced to its drive wheel", .min = 0.0, .max = 1e9, .min_open = true, .required = true, .plausible_min = 0.01, .plausible_max = 1e4});
     v.field("drive_wheel_radius_m", drive_wheel_radius_m,
             {.unit = "m", .doc = "drive-wheel radius r, torque = F_L r (absent: the vehicle's sprocket radius)",
              .min = 0.0, .min_open = true});

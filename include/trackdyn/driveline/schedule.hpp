@@ -38,15 +38,15 @@ struct Schedule {
               {"table", ScheduleType::Table}},
              {.doc = "constant (value), step (t0_s, before, after), ramp (t0_s, t1_s, from, to) or table (t_s, values)",
               .required = true});
-    v.field("value", constant_value, {.doc = "constant: the value (unit of the enclosing field)"});
-    v.field("t0_s", t0_s, {.unit = "s", .doc = "step: switching time (value = after from t0_s on); ramp: start time"});
-    v.field("t1_s", t1_s, {.unit = "s", .doc = "ramp: end time (> t0_s)"});
-    v.field("before", before, {.doc = "step: value for t < t0_s"});
-    v.field("after", after, {.doc = "step: value for t >= t0_s"});
-    v.field("from", from, {.doc = "ramp: value up to t0_s"});
-    v.field("to", to, {.doc = "ramp: value from t1_s on"});
-    v.field("t_s", t_s, {.unit = "s", .doc = "table: times, strictly increasing, at least one"});
-    v.field("values", values, {.doc = "table: values at t_s (linear in between, held outside)"});
+    v.field("value", constant_value, {.doc = "constant: the value (unit of the enclosing field)", .min = -1e12, .max = 1e12});
+    v.field("t0_s", t0_s, {.unit = "s", .doc = "step: switching time (value = after from t0_s on); ramp: start time", .min = -1e7, .max = 1e7});
+    v.field("t1_s", t1_s, {.unit = "s", .doc = "ramp: end time (> t0_s)", .min = -1e7, .max = 1e7});
+    v.field("before", before, {.doc = "step: value for t < t0_s", .min = -1e12, .max = 1e12});
+    v.field("after", after, {.doc = "step: value for t >= t0_s", .min = -1e12, .max = 1e12});
+    v.field("from", from, {.doc = "ramp: value up to t0_s", .min = -1e12, .max = 1e12});
+    v.field("to", to, {.doc = "ramp: value from t1_s on", .min = -1e12, .max = 1e12});
+    v.field("t_s", t_s, {.unit = "s", .doc = "table: times, strictly increasing, at least one", .min = -1e7, .max = 1e7});
+    v.field("values", values, {.doc = "table: values at t_s (linear in between, held outside)", .min = -1e12, .max = 1e12});
   }
   // Fields required by / foreign to the type, table size and strict monotonicity, NaN. ConfigError.
   void check(const schema::Context& ctx) const;

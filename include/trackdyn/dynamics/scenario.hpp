@@ -21,10 +21,10 @@ struct InitialConditions {
 
   template <class V>
   void visit(V& v) {
-    v.field("speed_mps", speed_mps, {.unit = "m/s", .doc = "initial forward speed (straight running, no slip)"});
-    v.field("heading_deg", heading_deg, {.unit = "deg", .doc = "initial heading from the ground X axis"});
-    v.field("x_m", x_m, {.unit = "m", .doc = "initial CoG X"});
-    v.field("y_m", y_m, {.unit = "m", .doc = "initial CoG Y"});
+    v.field("speed_mps", speed_mps, {.unit = "m/s", .doc = "initial forward speed (straight running, no slip)", .min = -1e3, .max = 1e3, .plausible_min = -30.0, .plausible_max = 30.0});
+    v.field("heading_deg", heading_deg, {.unit = "deg", .doc = "initial heading from the ground X axis", .min = -3600.0, .max = 3600.0, .plausible_min = -360.0, .plausible_max = 360.0});
+    v.field("x_m", x_m, {.unit = "m", .doc = "initial CoG X", .min = -1e9, .max = 1e9});
+    v.field("y_m", y_m, {.unit = "m", .doc = "initial CoG Y", .min = -1e9, .max = 1e9});
   }
 };
 
@@ -39,7 +39,7 @@ struct ContactOptions {
              {.doc = "utilised friction vs sliding speed (seed 000 Fig. 4.1): linear up to the regularisation speed, "
                      "or smooth |v|/sqrt(|v|^2+v_reg^2)"});
     v.field("regularisation_speed_mps", regularisation_speed_mps,
-            {.unit = "m/s", .doc = "sliding speed below which friction is regularised", .min = 0.0, .min_open = true});
+            {.unit = "m/s", .doc = "sliding speed below which friction is regularised", .min = 0.0, .max = 100.0, .min_open = true, .plausible_min = 0.0001, .plausible_max = 0.5});
   }
 };
 
@@ -51,7 +51,7 @@ struct StationaryCalibration {
   template <class V>
   void visit(V& v) {
     v.field("speed_mps", speed_mps, {.unit = "m/s", .doc = "CoG speed of the stationary circle (brake locked)",
-                                     .min = 0.0, .min_open = true});
+                                     .min = 0.0, .max = 1e3, .min_open = true, .plausible_min = 0.1, .plausible_max = 30.0});
   }
 };
 
@@ -60,7 +60,7 @@ struct OutputOptions {
 
   template <class V>
   void visit(V& v) {
-    v.field("interval_s", interval_s, {.unit = "s", .doc = "time between output rows (0: events and end only)", .min = 0.0});
+    v.field("interval_s", interval_s, {.unit = "s", .doc = "time between output rows (0: events and end only)", .min = 0.0, .plausible_min = 0.0001, .plausible_max = 60.0, .zero_is_unset = true});
   }
 };
 
@@ -84,7 +84,7 @@ struct Scenario {
     v.field("description", description, {.doc = "what the scenario shows"});
     v.field("vehicle", vehicle_file, {.doc = "vehicle YAML, relative to this file", .required = true});
     v.field("terrain", terrain_file, {.doc = "terrain YAML, relative to this file", .required = true});
-    v.field("duration_s", duration_s, {.unit = "s", .doc = "simulated time", .min = 0.0, .max = 1e6, .min_open = true});
+    v.field("duration_s", duration_s, {.unit = "s", .doc = "simulated time", .min = 0.0, .max = 1e6, .min_open = true, .plausible_max = 3600.0});
     v.group("initial", initial, "initial conditions");
     v.group("slope", slope, "inclined ground plane");
     v.choice("load_transfer", load_transfer,

@@ -1,6 +1,13 @@
 #pragma once
 // Reads any schema'd struct from YAML: unknown keys, missing required fields, wrong types and
 // out-of-range values all throw ConfigError naming the file and the dotted field path.
+// Input hygiene (docs/architecture.md, "Limits and guards"): files above LoadPolicy::max_file_bytes
+// are refused before parsing; a directory, a missing or unreadable file is an UnreadableFile error;
+// duplicate keys and a second document are errors naming both lines; an unterminated quoted string is a
+// YAML syntax error with its line and column. Values outside a field's plausible range are warnings
+// (collected, passed to LoadPolicy::on_warning), errors when LoadPolicy::strict is set.
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -9,9 +16,37 @@
 
 namespace trackdyn::io {
 
+inline constexpr std::size_t kDefaultMaxYamlBytes = std::size_t{1} << 20;  // 1 MiB
+
+struct LoadPolicy {
+  std::size_t max_file_bytes = kDefaultMaxYamlBytes;  // larger files (and strings) are refused unread
+  bool strict = false;                                 // plausibility warnings become ConfigErrors
+  std::function<void(const schema::Warning&)> on_warning;  // called for every warning (e.g. print it)
+};
+// The process-wide policy (the CLI sets it from --strict and --max-yaml-bytes).
+LoadPolicy& load_policy();
+
+// A path that cannot be read as a file: missing, a directory, unreadable, too large. file() is the path.
+class UnreadableFile : public ConfigError {
+ public:
+  using ConfigError::ConfigError;
+};
+
+// Runs `load()` (which loads a file named in `referrer`'s field `field`); an UnreadableFile becomes a
+// ConfigError naming the referring file and the field, e.g. "scenario.yaml: field 'vehicle': cannot
+// read 'tanks/': is a directory". Errors inside the referenced file keep naming that file.
+template <class F>
+auto referenced(const std::string& referrer, const std::string& field, F&& load) -> decltype(load()) {
+  try {
+    return load();
+  } catch (const UnreadableFile& e) {
+    throw ConfigError(referrer, field, "cannot read '" + e.file() + "': " + e.problem());
+  }
+}
+
 class YamlReader : public schema::ArchiveBase<YamlReader> {
  public:
-  // `label` names the source in messages (normally the file path).
+  // `label` names the source in messages (normally the file path). Both apply load_policy().
   static YamlReader from_file(const std::string& path);
   static YamlReader from_string(const std::string& text, const std::string& label);
   YamlReader(YamlReader&&) noexcept;
@@ -40,6 +75,8 @@ class YamlReader : public schema::ArchiveBase<YamlReader> {
   void allow_root_key(const std::string& key);
   void finish_root();
   const std::string& label() const;
+  // Plausibility warnings met so far (each also passed to load_policy().on_warning).
+  const std::vector<schema::Warning>& warnings() const;
 
   void field(std::string_view name, double& v, const schema::Spec& spec);
   void field(std::string_view name, int& v, const schema::Spec& spec);
@@ -64,10 +101,12 @@ class YamlReader : public schema::ArchiveBase<YamlReader> {
 
 // Loads a struct from a YAML file, applies `key=value` overrides, validates. Throws ConfigError.
 template <class T>
-T load_yaml_file(const std::string& path, const std::vector<std::string>& overrides = {}) {
+T load_yaml_file(const std::string& path, const std::vector<std::string>& overrides = {},
+                 std::vector<schema::Warning>* warnings = nullptr) {
   T value{};
   auto reader = YamlReader::from_file(path);
   reader.read(value);
+  if (warnings) warnings->insert(warnings->end(), reader.warnings().begin(), reader.warnings().end());
   for (const auto& kv : overrides) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) throw ConfigError("--set", kv, "expected key=value");

@@ -61,14 +61,14 @@ struct SteadyCase {
 
   template <class V>
   void visit(V& v) {
-    v.field("steer_ratio", steer_ratio, {.doc = "outer/inner sprocket speed ratio n", .min = 1.0, .min_open = true});
-    v.field("radius_m", radius_m, {.unit = "m", .doc = "radius of turn to the vehicle centre-line", .min = 0.0, .min_open = true});
-    v.field("speed_mps", speed_mps, {.unit = "m/s", .doc = "vehicle speed", .min = 0.0});
+    v.field("steer_ratio", steer_ratio, {.doc = "outer/inner sprocket speed ratio n", .min = 1.0, .max = 1e6, .min_open = true});
+    v.field("radius_m", radius_m, {.unit = "m", .doc = "radius of turn to the vehicle centre-line", .min = 0.0, .max = 1e7, .min_open = true, .plausible_min = 0.5, .plausible_max = 1e4});
+    v.field("speed_mps", speed_mps, {.unit = "m/s", .doc = "vehicle speed", .min = 0.0, .max = 1e3, .plausible_max = 30.0});
     v.field("gradient_deg", gradient_deg, {.unit = "deg", .doc = "slope of the ground along the path, uphill +", .min = -90.0,
                                            .max = 90.0, .min_open = true, .max_open = true});
-    v.field("acceleration_mps2", acceleration_mps2, {.unit = "m/s^2", .doc = "longitudinal acceleration"});
+    v.field("acceleration_mps2", acceleration_mps2, {.unit = "m/s^2", .doc = "longitudinal acceleration", .min = -1e3, .max = 1e3, .plausible_min = -10.0, .plausible_max = 10.0});
     v.field("available_power_kW", available_power_kW,
-            {.unit = "kW", .doc = "prescribed sprocket power; the acceleration it supports is solved", .min = 0.0});
+            {.unit = "kW", .doc = "prescribed sprocket power; the acceleration it supports is solved", .min = 0.0, .max = 1e6, .plausible_max = 3000.0});
   }
   void check(const schema::Context& ctx) const;
 };
@@ -78,6 +78,8 @@ enum class Status {
   NotSteerable,          // |X'e| beyond the limit for this C/L: the radius of turn would be infinite
   RadiusUnreachable,     // requested radius needs the inner sprocket to stop or reverse (n <= 1 or < 0)
   PowerBeyondSteering,   // the power would accelerate past the steering limit
+  EnginePowerExceeded,   // computed, but needs more power than the vehicle's driveline.engine_power_kW
+  NumericalFailure,      // a derived quantity is not finite (inputs at the edge of double range)
 };
 const char* to_string(Status s);
 
@@ -104,6 +106,8 @@ struct SteadyResult {
   int iterations = 0;
 
   bool ok() const { return status == Status::Ok; }
+  // Every number is computed and finite (ok, or ok but beyond the engine's power).
+  bool computed() const { return status == Status::Ok || status == Status::EnginePowerExceeded; }
 };
 
 // Lateral acceleration above which the method is outside its stated validity (seed 001: ~0.3 g).
@@ -127,6 +131,8 @@ class Model {
  private:
   SteadyResult evaluate(const SteadyCase& c, double acceleration_mps2) const;
   SteadyResult solve_for_power(const SteadyCase& c) const;
+  // Engine-power limit and the finiteness guard, applied to every result leaving the model.
+  SteadyResult finish(SteadyResult r) const;
   Vehicle vehicle_;
   Terrain terrain_;
   double L_ = 0, C_ = 0, c_ = 0, limit_ = 0;
