@@ -12,6 +12,7 @@ option(TRACKDYN_WERROR "Treat warnings in project code as errors" OFF)
 option(TRACKDYN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(TRACKDYN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRACKDYN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TRACKDYN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; instruments the whole build)" OFF)
 
 include(GNUInstallDirs)
 
@@ -31,8 +32,13 @@ if(TRACKDYN_WERROR)
   target_compile_options(trackdyn_warnings INTERFACE -Werror)
 endif()
 if(TRACKDYN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(TRACKDYN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 file(GLOB_RECURSE TRACKDYN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -83,6 +89,9 @@ if(TRACKDYN_BUILD_TESTS)
 endif()
 if(TRACKDYN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(TRACKDYN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- install / package ----

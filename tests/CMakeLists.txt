@@ -2,16 +2,23 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB TRACKDYN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(trackdyn_tests ${TRACKDYN_TEST_SOURCES})
+# apps/cli_common.cpp too: its option parsing, output naming and temp-file registry have unit tests.
+add_executable(trackdyn_tests ${TRACKDYN_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/apps/cli_common.cpp)
+target_include_directories(trackdyn_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(trackdyn_tests PRIVATE trackdyn GTest::gtest_main trackdyn_warnings fmt::fmt)
 target_compile_definitions(trackdyn_tests PRIVATE
   TRACKDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
-  TRACKDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  TRACKDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TRACKDYN_SOURCE_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python"
+  TRACKDYN_INSTALLED_PYTHON_DIR="${CMAKE_INSTALL_FULL_DATADIR}/trackdyn/python"
+  TRACKDYN_PYTHON="${TRACKDYN_PYTHON}")
 gtest_discover_tests(trackdyn_tests DISCOVERY_TIMEOUT 60)
 
 # CLI behaviour (exit codes, messages, no half-written output) and documentation drift.
 find_program(BASH bash REQUIRED)
 add_test(NAME cli.contract COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
+# Hostile inputs (issue 7): each ends in exit 0, 2 or 3 with a message naming file and field, in < 10 s.
+add_test(NAME cli.hardening COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_hardening_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 
 # find_package(trackdyn) from an install prefix, used by a tiny consumer project.
 if(NOT TRACKDYN_SANITIZE)

@@ -411,9 +411,10 @@ TEST(SteadyModel, PrescribedPowerWithARadiusOnlyReachableWhenAccelerating) {
   const auto low = m.solve(c);
   EXPECT_EQ(low.status, Status::RadiusUnreachable);
   EXPECT_NE(low.message.find("cannot hold this turn"), std::string::npos);
-  c.available_power_kW = 250.0;
+  c.available_power_kW = 250.0;  // more than the CVR(T)'s 140 kW engine: computed, and flagged
   const auto high = m.solve(c);
-  ASSERT_TRUE(high.ok()) << high.message;
+  ASSERT_TRUE(high.computed()) << high.message;
+  EXPECT_EQ(high.status, Status::EnginePowerExceeded);
   EXPECT_NEAR(high.power_required_W, 250e3, 1e-6 * 250e3);
   EXPECT_GT(high.acceleration_mps2, 0.0);
 }

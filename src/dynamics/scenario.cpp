@@ -82,8 +82,8 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
   const Scenario& s = r.scenario;
   const std::string vehicle_file = resolve(scenario_file, s.vehicle_file);
   const std::string terrain_file = resolve(scenario_file, s.terrain_file);
-  r.vehicle = load_vehicle(vehicle_file, veh);
-  r.terrain = load_terrain(terrain_file, ter);
+  r.vehicle = io::referenced(scenario_file, "vehicle", [&] { return load_vehicle(vehicle_file, veh); });
+  r.terrain = io::referenced(scenario_file, "terrain", [&] { return load_terrain(terrain_file, ter); });
   try {
     r.model = make_planar_vehicle(r.vehicle, r.terrain, s.slope, s.load_transfer, s.contact.law,
                                   s.contact.regularisation_speed_mps);

@@ -47,11 +47,11 @@ struct Track {
   template <class V>
   void visit(V& v) {
     v.field("contact_length_m", contact_length_m,
-            {.unit = "m", .doc = "ground-contact length of one track (2L)", .min = 0.0, .max = 1e4, .min_open = true, .required = true, .plausible_min = 0.3, .plausible_max = 12.0});
+            {.unit = "m", .doc = "ground-contact length of one track (2L)", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.3, .plausible_max = 12.0});
     v.field("gauge_m", gauge_m,
-            {.unit = "m", .doc = "distance between the track centre-lines (2C)", .min = 0.0, .max = 1e4, .min_open = true, .required = true, .plausible_min = 0.3, .plausible_max = 6.0});
+            {.unit = "m", .doc = "distance between the track centre-lines (2C)", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.3, .plausible_max = 6.0});
     v.field("sprocket_radius_m", sprocket_radius_m,
-            {.unit = "m", .doc = "sprocket pitch radius (torque = track force x radius)", .min = 0.0, .max = 1e3, .min_open = true, .required = true, .plausible_min = 0.05, .plausible_max = 1.5});
+            {.unit = "m", .doc = "sprocket pitch radius (torque = track force x radius)", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.05, .plausible_max = 1.5});
     v.field("shoe_width_m", shoe_width_m, {.unit = "m", .doc = "track shoe width (informative)", .min = 0.0, .max = 1e3, .plausible_min = 0.05, .plausible_max = 2.0, .zero_is_unset = true});
     v.field("front_track_angle_deg", front_track_angle_deg,
             {.unit = "deg", .doc = "angle between ground and the free track span at the front", .min = 0.0, .max = 90.0, .max_open = true, .plausible_max = 60.0});
@@ -121,7 +121,7 @@ struct Vehicle {
   void visit(V& v) {
     v.field("name", name, {.doc = "display name"});
     v.field("source", source, {.doc = "provenance of the data (cite, or mark values as assumed)"});
-    v.field("mass_kg", mass_kg, {.unit = "kg", .doc = "vehicle mass", .min = 0.0, .max = 1e8, .min_open = true, .required = true, .plausible_min = 100.0, .plausible_max = 2e5});
+    v.field("mass_kg", mass_kg, {.unit = "kg", .doc = "vehicle mass", .min = 0.0, .min_open = true, .required = true, .plausible_min = 100.0, .plausible_max = 2e5});
     v.field("yaw_radius_of_gyration_m", yaw_radius_of_gyration_m,
             {.unit = "m", .doc = "radius of gyration about the vertical axis through the CoG (0 = not given)", .min = 0.0, .max = 1e3, .plausible_min = 0.1, .plausible_max = 10.0, .zero_is_unset = true});
     v.group("cog", cog, "centre of gravity");

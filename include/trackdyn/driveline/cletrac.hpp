@@ -51,11 +51,11 @@ struct CletracParams {
     v.choice("turn", turn, {{"left", TurnSide::Left}, {"right", TurnSide::Right}},
              {.doc = "side of the steering brake that acts (= inner track of the turn)"});
     v.field("carrier_inertia_kgm2", carrier_inertia_kgm2,
-            {.unit = "kg m^2", .doc = "Jc: engine, transmission and brake drum inertia reduced to the carrier shaft", .min = 0.0, .max = 1e9, .min_open = true, .required = true, .plausible_min = 0.1, .plausible_max = 1e4});
+            {.unit = "kg m^2", .doc = "Jc: engine, transmission and brake drum inertia reduced to the carrier shaft", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.1, .plausible_max = 1e4});
     v.field("brake_inertia_kgm2", brake_inertia_kgm2,
-            {.unit = "kg m^2", .doc = "Jb: transmission and brake drum inertia reduced to the brake shaft", .min = 0.0, .max = 1e9, .min_open = true, .required = true, .plausible_min = 0.01, .plausible_max = 1e3});
+            {.unit = "kg m^2", .doc = "Jb: transmission and brake drum inertia reduced to the brake shaft", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.01, .plausible_max = 1e3});
     v.field("planetary_ratio", planetary_ratio,
-            {.doc = "Up = (w2 - wc)/(wb - wc), planetary speed ratio (zC zE)/(zD zF)", .min = 0.0001, .max = 1.0, .max_open = true, .required = true, .plausible_min = 0.05, .plausible_max = 0.95});
+            {.doc = "Up = (w2 - wc)/(wb - wc), planetary speed ratio (zC zE)/(zD zF)", .min = 0.0, .max = 1.0, .min_open = true, .max_open = true, .required = true, .plausible_min = 0.05, .plausible_max = 0.95});
     v.field("engine_side_ratio", engine_side_ratio,
             {.doc = "Um = engine speed / carrier speed (carrier torque = Um Mm)", .min = 0.001, .max = 1e3, .required = true, .plausible_min = 0.2, .plausible_max = 20.0});
     v.field("track_side_ratio", track_side_ratio,

@@ -57,7 +57,7 @@ struct PrescribedTorquesParams {
     v.group("left_torque_Nm", left_torque_Nm, "left drive-wheel torque T(t), N m, + driving forward");
     v.group("right_torque_Nm", right_torque_Nm, "right drive-wheel torque T(t), N m, + driving forward");
     v.field("wheel_inertia_kgm2", wheel_inertia_kgm2,
-            {.unit = "kg m^2", .doc = "rotational inertia of one side's drive train, reduced to its drive wheel", .min = 0.0, .max = 1e9, .min_open = true, .required = true, .plausible_min = 0.01, .plausible_max = 1e4});
+            {.unit = "kg m^2", .doc = "rotational inertia of one side's drive train, reduced to its drive wheel", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.01, .plausible_max = 1e4});
     v.field("drive_wheel_radius_m", drive_wheel_radius_m,
             {.unit = "m", .doc = "drive-wheel radius r, torque = F_L r (absent: the vehicle's sprocket radius)",
              .min = 0.0, .min_open = true});

@@ -61,7 +61,7 @@ struct SteadyCase {
 
   template <class V>
   void visit(V& v) {
-    v.field("steer_ratio", steer_ratio, {.doc = "outer/inner sprocket speed ratio n", .min = 1.0, .max = 1e6, .min_open = true});
+    v.field("steer_ratio", steer_ratio, {.doc = "outer/inner sprocket speed ratio n", .min = 1.0, .min_open = true});
     v.field("radius_m", radius_m, {.unit = "m", .doc = "radius of turn to the vehicle centre-line", .min = 0.0, .max = 1e7, .min_open = true, .plausible_min = 0.5, .plausible_max = 1e4});
     v.field("speed_mps", speed_mps, {.unit = "m/s", .doc = "vehicle speed", .min = 0.0, .max = 1e3, .plausible_max = 30.0});
     v.field("gradient_deg", gradient_deg, {.unit = "deg", .doc = "slope of the ground along the path, uphill +", .min = -90.0,
