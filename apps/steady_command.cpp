@@ -152,7 +152,7 @@ void print_table(const Vehicle& v, const Terrain& t, const std::vector<steady::S
                  "Pnrg[kW]", "status");
   for (std::size_t i = 0; i < rs.size(); ++i) {
     const auto& r = rs[i];
-    if (!r.ok()) {
+    if (!r.computed()) {
       const auto show = [](std::optional<double> x) { return x ? fmt::format("{:.3f}", *x) : std::string("-"); };
       fmt::format_to(it, "{:>8} {:>9}  {}: {}\n", show(cases[i].steer_ratio), show(cases[i].radius_m),
                      steady::to_string(r.status), r.message);
@@ -162,8 +162,9 @@ void print_table(const Vehicle& v, const Terrain& t, const std::vector<steady::S
                    r.steer_ratio, r.radius_m, r.tracks.beta_outer, r.tracks.beta_inner, r.tracks.force_outer,
                    r.tracks.force_inner, r.torque_outer_Nm / 1e3, r.torque_inner_Nm / 1e3,
                    r.sprocket_speed_outer_radps, r.sprocket_speed_inner_radps, r.slip_factor,
-                   r.power_regenerative_W / 1e3, r.power_non_regenerative_W / 1e3, "ok",
+                   r.power_regenerative_W / 1e3, r.power_non_regenerative_W / 1e3, steady::to_string(r.status),
                    r.beyond_low_speed_validity ? " (lateral acceleration > 0.3 g: beyond low-speed validity)" : "");
+    if (!r.ok()) fmt::format_to(it, "{:>8}   {}\n", "", r.message);
   }
   fwrite(out.data(), 1, out.size(), stdout);
 }

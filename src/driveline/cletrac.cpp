@@ -25,6 +25,12 @@ struct Terms {
 }  // namespace
 
 void CletracParams::check(const schema::Context& ctx) const {
+  // Locked speed ratio U = (1 + Up)/(1 - Up): below Up = 1e-4 the locked turn is a straight line to
+  // rounding (U - 1 < 2e-4, radius > 10^4 gauges) and the stationary calibration cannot find a circle.
+  if (planetary_ratio < 1e-4)
+    ctx.fail("planetary_ratio", fmt::format("expected a planetary ratio >= 1e-4 (smaller locks the brake into "
+                                            "straight running: no turn to calibrate or steer), got {:g}",
+                                            planetary_ratio));
   if (const double lo = brake_torque_Nm.min_value(); lo < 0.0)
     ctx.fail("brake_torque_Nm",
              fmt::format("expected brake torques >= 0 N m (the brake opposes the drum's motion; the side is "
