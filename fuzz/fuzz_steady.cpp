@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 
 #include "trackdyn/core/error.hpp"
@@ -14,7 +16,11 @@
 namespace {
 double number(FuzzedDataProvider& in, double lo, double hi) {
   switch (in.ConsumeIntegralInRange<int>(0, 3)) {
-    case 0: return in.ConsumeFloatingPointInRange<double>(lo, hi);
+    case 0: {  // bounds may come from earlier fuzzed values: order them, keep them finite
+      if (!(lo <= hi)) std::swap(lo, hi);
+      if (!std::isfinite(lo) || !std::isfinite(hi)) return 0.0;
+      return in.ConsumeFloatingPointInRange<double>(lo, hi);
+    }
     case 1: {
       const double e = in.ConsumeFloatingPointInRange<double>(-300.0, 300.0);
       return (in.ConsumeBool() ? -1.0 : 1.0) * std::pow(10.0, e);
@@ -51,6 +57,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   c.acceleration_mps2 = number(in, -5.0, 5.0);
   if (in.ConsumeBool()) c.available_power_kW = number(in, 0.0, 2000.0);
   try {
+    if (std::getenv("FUZZ_PRINT"))
+      std::fprintf(stderr, "m=%.17g L=%.17g C=%.17g r=%.17g P=%g mu=%.17g srr=%.17g g=%.17g n=%.17g R=%.17g v=%.17g grad=%.17g a=%.17g pw=%g\n", v.mass_kg, v.track.contact_length_m, v.track.gauge_m, v.track.sprocket_radius_m, v.driveline.engine_power_kW, t.friction_coefficient, t.specific_rolling_resistance, t.gravity_mps2, c.steer_ratio.value_or(-1), c.radius_m.value_or(-1), c.speed_mps, c.gradient_deg, c.acceleration_mps2, c.available_power_kW.value_or(-1));
     const steady::Model m(v, t);
     const auto r = m.solve(c);
     const double always[] = {r.geometric_ratio, r.operating_condition, r.operating_condition_limit, r.speed_mps,

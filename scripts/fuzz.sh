@@ -12,7 +12,9 @@ cxx="$(command -v clang++-14 || command -v clang++)"
 cmake -S "$here" -B "$bd" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" \
   -DTRACKDYN_FUZZ=ON -DTRACKDYN_BUILD_TESTS=OFF -DTRACKDYN_BUILD_BENCH=OFF -DTRACKDYN_BUILD_PYTHON=OFF >/dev/null
 targets=(fuzz_yaml_vehicle fuzz_yaml_terrain fuzz_yaml_scenario fuzz_track_module fuzz_steady)
-ninja -C "$bd" -j"$jobs" fuzz_gen_dict "${targets[@]}" >/dev/null
+if ! ninja -C "$bd" -j"$jobs" fuzz_gen_dict "${targets[@]}" >"$bd/build.log" 2>&1; then
+  grep -E "error|FAILED" -A5 "$bd/build.log" | head -40; echo "fuzz: build failed ($bd/build.log)"; exit 1
+fi
 "$bd/fuzz/fuzz_gen_dict" > "$bd/trackdyn.dict"
 mkdir -p "$bd/findings"
 total=0; status=0

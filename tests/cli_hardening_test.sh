@@ -46,7 +46,7 @@ check "duplicate key named" contains "$err" "dup.yaml: field 'mass_kg': duplicat
 check "duplicate key writes nothing" empty_dir "$work/o_dup"
 { cat "$veh"; printf -- '---\nmass_kg: 1\n'; } >"$work/twodocs.yaml"
 check "second document exit 2" run 2 steady "$work/twodocs.yaml" -n 2
-check "second document named" contains "$err" "twodocs.yaml: a second YAML document starts near line 27"
+check "second document named" contains "$err" "twodocs.yaml: a second YAML document starts on line 26"
 edit "$veh" "name: CVR(T)" 'name: "CVR(T)' "$work/quote.yaml"
 check "unterminated quote exit 2" run 2 steady "$work/quote.yaml" -n 2
 check "unterminated quote is a syntax error" contains "$err" "quote.yaml: field 'name': not valid YAML (line 2, column 7): unterminated quoted string"

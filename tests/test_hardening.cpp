@@ -68,7 +68,7 @@ TEST(Hardening, DuplicateKeysNameBothLines) {
 TEST(Hardening, SecondDocumentIsRejected) {
   const auto e = read_error<Vehicle>(slurp(kCvrt) + "---\nmass_kg: 1\n");
   EXPECT_NE(e.problem().find("second YAML document"), std::string::npos) << e.what();
-  EXPECT_NE(e.problem().find("line 27"), std::string::npos) << e.what();
+  EXPECT_NE(e.problem().find("starts on line 26"), std::string::npos) << e.what();
 }
 
 TEST(Hardening, UnterminatedQuoteIsASyntaxErrorWithItsPosition) {

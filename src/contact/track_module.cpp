@@ -237,6 +237,16 @@ void validate(const TrackModuleParams& p) {
   };
   non_negative(p.mu_longitudinal, "mu_longitudinal");
   non_negative(p.mu_lateral, "mu_lateral");
+  // Upper bounds keep every product of the evaluation finite (mu G, omega x, ...) for finite states of
+  // physical size; they are far beyond any real track (terrain files allow mu <= 5).
+  const auto at_most = [](double v, double hi, const char* field, const char* unit) {
+    if (!(v <= hi)) throw ConfigError({}, field, fmt::format("expected at most {:g}{}, got {:g}", hi, unit, v));
+  };
+  at_most(p.contact_length_m, 1e4, "contact_length_m", " m");
+  at_most(p.mu_longitudinal, 5.0, "mu_longitudinal", "");
+  at_most(p.mu_lateral, 5.0, "mu_lateral", "");
+  at_most(p.drive_wheel_radius_m, 1e3, "drive_wheel_radius_m", " m");
+  at_most(p.regularisation_speed_mps, 1e2, "regularisation_speed_mps", " m/s");
   const auto angle = [](double a, const char* field) {
     if (!(a >= 0.0 && a < 0.5 * std::numbers::pi))
       throw ConfigError({}, field, fmt::format("expected an angle in [0, 90) deg, got {:g} deg", a * 180.0 / std::numbers::pi));

@@ -112,25 +112,54 @@ void check_tree(const YAML::Node& n, const std::string& text, const std::string&
   }
 }
 
+// Document markers are '---' or '...' at the start of a line, followed by a blank or the line end (they
+// cannot occur there inside a scalar). One leading '---' opens the document; a '---' after content, or
+// content after '...', starts a second document. Returns its 1-based line, 0 when there is none.
+int second_document_line(const std::string& text) {
+  bool content = false, ended = false;
+  int line = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const auto eol = text.find('\n', pos);
+    const std::string_view l(text.data() + pos, (eol == std::string::npos ? text.size() : eol) - pos);
+    ++line;
+    const auto marker = [&](std::string_view m) {
+      return l.substr(0, 3) == m && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    };
+    const auto first = l.find_first_not_of(" \t\r");
+    const bool blank = first == std::string_view::npos || l[first] == '#';
+    if (marker("---")) {
+      if (content || ended) return line;
+      const auto rest = l.substr(3).find_first_not_of(" \t\r");
+      if (rest != std::string_view::npos && l[3 + rest] != '#') content = true;  // "--- value"
+    } else if (marker("...")) {
+      ended = content || ended;
+    } else if (!blank && !(l[0] == '%' && !content)) {  // a directive may precede the document
+      if (ended) return line;
+      content = true;
+    }
+    if (eol == std::string::npos) break;
+    pos = eol + 1;
+  }
+  return 0;
+}
+
 YAML::Node parse_document(const std::string& text, const std::string& label) {
   if (text.size() > load_policy().max_file_bytes)
     throw UnreadableFile(label, {},
                          fmt::format("{} bytes is above the size limit of {} bytes for a YAML input (--max-yaml-bytes)",
                                      text.size(), load_policy().max_file_bytes));
-  std::vector<YAML::Node> docs;
+  if (const int line = second_document_line(text); line > 0)
+    throw ConfigError(label, {},
+                      fmt::format("a second YAML document starts on line {} (one document per file; remove the '---' "
+                                  "or '...' marker)",
+                                  line));
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);  // not LoadAll: yaml-cpp 0.7 loops forever on a stray ',' there (its issue #1040)
   } catch (const YAML::Exception& e) {
     throw ConfigError(label, {}, syntax_error(e.mark, e.msg));
   }
-  if (docs.size() > 1) {
-    const auto m = docs[1].Mark();
-    throw ConfigError(label, {},
-                      m.line >= 0 ? fmt::format("a second YAML document starts near line {} (one document per file; "
-                                                "remove the '---' separator)", m.line + 1)
-                                  : std::string("more than one YAML document (one per file; remove the '---' separator)"));
-  }
-  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
   check_tree(root, text, label, {}, 0);
   return root;
 }

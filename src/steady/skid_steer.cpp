@@ -213,7 +213,7 @@ bool solve_pair_newton(double c, double xe, TrackPair& t, int& iterations) {
 PairSolution solve_track_pair(double c, double xe, double limit) {
   PairSolution out;
   out.limit = limit;
-  if (!(std::abs(xe) < limit)) return out;
+  if (!(std::abs(xe) < limit) || !(limit <= 2.0)) return out;  // the limit is < 2 for every C/L
   out.steerable = true;
   if (solve_pair_newton(c, xe, out.tracks, out.iterations)) return out;
   // Robust path. The equations are symmetric under (beta_o, beta_i, X'e) -> (-beta_i, -beta_o, -X'e),
@@ -285,6 +285,12 @@ Model::Model(Vehicle vehicle, Terrain terrain) : vehicle_(std::move(vehicle)), t
   L_ = vehicle_.semi_length_m();
   C_ = vehicle_.semi_track_m();
   c_ = C_ / L_;
+  // Far outside this the method has no meaning (a track 10^3 times longer than wide, or the reverse),
+  // and C/L underflows or overflows for extreme lengths.
+  if (!(c_ >= 1e-3 && c_ <= 1e3))
+    throw ConfigError({}, "vehicle.track.gauge_m",
+                      fmt::format("expected gauge_m / contact_length_m within [0.001, 1000], got {:g} / {:g} = {:g}",
+                                  vehicle_.track.gauge_m, vehicle_.track.contact_length_m, c_));
   limit_ = steady::operating_condition_limit(c_);
 }
 
