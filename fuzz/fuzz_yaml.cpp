@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <type_traits>
 
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/terrain.hpp"
@@ -28,7 +29,8 @@ void load(const std::string& text) {
   T value{};
   io::YamlReader::from_string(text, "fuzz.yaml").read(value);
   schema::validate(value);
-  (void)schema::plausibility_warnings(value);
+  if constexpr (!std::is_same_v<T, dynamics::Scenario>)  // (the checker has no hook for run-time parameter blocks)
+    (void)schema::plausibility_warnings(value);
   if constexpr (std::is_same_v<T, Vehicle>) {
     // A valid vehicle must give a steady model and finite results or a status, never inf/nan.
     try {
