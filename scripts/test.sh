@@ -16,3 +16,8 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --output-on-failure -j"$jobs")
+
+# Fuzzing: each libFuzzer target for 12 s (about 60 s in total, plus the clang build).
+if command -v clang++-14 >/dev/null || command -v clang++ >/dev/null; then
+  bash scripts/fuzz.sh 12 "$jobs"
+fi
