@@ -285,3 +285,18 @@ TEST(Hardening, RegisteredTempFilesAreNotLeftBehindByOutputDir) {
   EXPECT_FALSE(fs::exists(dir / "a.csv.tmp"));
   fs::remove_all(dir);
 }
+
+TEST(Hardening, DocumentMarkersOnlyStartASecondDocumentAfterContent) {
+  Terrain t;
+  // A leading '---', a trailing '...', '---' inside an indented block scalar and a stray ',' (on which
+  // yaml-cpp's LoadAll would loop forever) are all handled.
+  io::YamlReader::from_string("%YAML 1.2\n---\nfriction_coefficient: 0.5\n...\n", "a.yaml").read(t);
+  EXPECT_EQ(t.friction_coefficient, 0.5);
+  io::YamlReader::from_string("name: |\n  a\n  ---\n  b\nfriction_coefficient: 0.6\n", "b.yaml").read(t);
+  EXPECT_EQ(t.name, "a\n---\nb\n");
+  EXPECT_THROW(io::YamlReader::from_string(",\n", "c.yaml").read(t), ConfigError);
+  const auto e = read_error<Terrain>("friction_coefficient: 0.5\n...\nfriction_coefficient: 0.7\n");
+  EXPECT_NE(e.problem().find("starts on line 3"), std::string::npos) << e.what();
+  const auto f = read_error<Terrain>("--- {friction_coefficient: 0.5}\n--- {friction_coefficient: 0.7}\n");
+  EXPECT_NE(f.problem().find("starts on line 2"), std::string::npos) << f.what();
+}
