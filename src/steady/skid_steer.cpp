@@ -423,6 +423,7 @@ SteadyResult Model::solve_for_power(const SteadyCase& c) const {
                                  P / 1e3, bottom.power_required_W / 1e3, lo);
     return bottom;
   }
+  if (!(lo < a_hi)) return top;  // the bracket closed to rounding: the top end already meets the power
   boost::uintmax_t iters = 100;
   const auto [a0, a1] = boost::math::tools::toms748_solve(
       excess, lo, a_hi, bottom.power_required_W - P, top.power_required_W - P,

@@ -26,7 +26,7 @@ struct Terrain {
             {.doc = "transverse friction coefficient mu_T (absent: equal to friction_coefficient)", .min = 0.001, .max = 5.0, .plausible_min = 0.05, .plausible_max = 1.5});
     v.field("specific_rolling_resistance", specific_rolling_resistance,
             {.doc = "rolling resistance as a fraction of the normal load (SRR)", .min = 0.0, .max = 1.0, .plausible_max = 0.3});
-    v.field("gravity_mps2", gravity_mps2, {.unit = "m/s^2", .doc = "gravitational acceleration", .min = 0.0, .max = 1e3, .min_open = true, .plausible_min = 1.5, .plausible_max = 25.0});
+    v.field("gravity_mps2", gravity_mps2, {.unit = "m/s^2", .doc = "gravitational acceleration", .min = 0.01, .max = 1e3, .plausible_min = 1.5, .plausible_max = 25.0});
   }
   double mu_longitudinal() const { return friction_coefficient; }
   double mu_lateral() const { return lateral_friction_coefficient.value_or(friction_coefficient); }
