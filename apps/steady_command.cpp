@@ -234,7 +234,14 @@ int run_steady(const SteadyOptions& o) {
   }
   {
     auto ws = schema::plausibility_warnings(base);
-    for (auto& w : ws) w.file = "command line", w.field = "--" + w.field;
+    const std::map<std::string, std::string> option = {{"speed_mps", "--speed"}, {"acceleration_mps2", "--accel"},
+                                                        {"available_power_kW", "--power-kW"}, {"radius_m", "--radius"},
+                                                        {"gradient_deg", "--gradient"}, {"steer_ratio", "--steer-ratio"}};
+    for (auto& w : ws) {
+      const auto it = option.find(w.field);
+      w.file = "command line";
+      w.field = it == option.end() ? w.field : it->second;
+    }
     report(ws);
   }
   // The model's own checks name the file the offending value came from.

@@ -134,7 +134,7 @@ check "sprocket named" contains "$err" "field 'track.sprocket_radius_m'"
 check "--set is checked too" run 0 steady "$veh" -n 2 --set vehicle.track.gauge_m=1716
 check "--set warning" contains "$err" "cvrt.yaml (--set): field 'track.gauge_m'"
 check "speed 400 m/s warns" run 0 steady "$veh" -n 2 --speed 400 --set vehicle.driveline.engine_power_kW=0
-check "speed warning" contains "$err" "field '--speed_mps': value 400 m/s is outside the plausible range"
+check "speed warning" contains "$err" "field '--speed': value 400 m/s is outside the plausible range"
 check "bundled examples: no warning" run 0 steady "$veh" -n 2
 check "bundled examples: stderr empty" test -z "$err"
 
