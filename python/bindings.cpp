@@ -75,6 +75,16 @@ py::dict steady_sweep(const std::string& vehicle_file, std::vector<double> steer
 // (modes as lists of names), units, events and status. The GIL is released while it runs.
 py::dict run_scenario(const std::string& scenario_file, std::vector<std::string> overrides, py::object output_interval_s) {
   auto prep = analysis::prepare_scenario(scenario_file, overrides);
+  if (!prep.impossible.empty()) {  // e.g. no stationary circle: a physical status, nothing simulated
+    py::dict out;
+    out["model"] = prep.setup.model;
+    out["series"] = py::dict();
+    out["events"] = py::list();
+    out["status"] = "impossible";
+    out["message"] = prep.impossible;
+    out["inputs"] = json_to_py(nlohmann::json::parse(prep.inputs_json));
+    return out;
+  }
   if (!output_interval_s.is_none()) prep.setup.output_interval_s = output_interval_s.cast<double>();
   const sim::Model& model = *prep.model;
   const auto& outs = model.output_variables();

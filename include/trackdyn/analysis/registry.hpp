@@ -57,6 +57,9 @@ struct PreparedScenario {
   std::string calibration_json;  // what a calibration step computed (JSON text), or empty
   std::vector<std::string> report;  // model-specific lines for the CLI report (calibration, ...)
   std::vector<SummaryStat> summary;
+  // Non-empty when the scenario cannot be run for a physical reason found while preparing it (e.g. no
+  // stationary circle for a calibration): a status (exit 3), not bad input.
+  std::string impossible;
   sim::SimulationOptions options() const { return {setup.duration_s, setup.output_interval_s, setup.integrator}; }
 };
 
