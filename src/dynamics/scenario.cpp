@@ -41,8 +41,8 @@ PreparedRun prepare_run(const std::string& scenario_file, const std::vector<std:
     throw ConfigError(scenario_file, "model", fmt::format("this is the planar model's loader, the file names model '{}'", s.model));
   const std::string vehicle_file = resolve(scenario_file, s.vehicle_file);
   const std::string terrain_file = resolve(scenario_file, s.terrain_file);
-  r.vehicle = load_vehicle(vehicle_file, veh);
-  r.terrain = load_terrain(terrain_file, ter);
+  r.vehicle = io::referenced(scenario_file, "vehicle", [&] { return load_vehicle(vehicle_file, veh); });
+  r.terrain = io::referenced(scenario_file, "terrain", [&] { return load_terrain(terrain_file, ter); });
   // The drive first: its drive-wheel radius (when it has one) is the model's, so the built model is
   // never patched afterwards.
   std::optional<double> drive_radius;

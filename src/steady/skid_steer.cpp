@@ -215,7 +215,7 @@ bool solve_pair_newton(double c, double xe, TrackPair& t, int& iterations) {
 PairSolution solve_track_pair(double c, double xe, double limit) {
   PairSolution out;
   out.limit = limit;
-  if (!(std::abs(xe) < limit)) return out;
+  if (!(std::abs(xe) < limit) || !(limit <= 2.0)) return out;  // the limit is < 2 for every C/L
   out.steerable = true;
   if (solve_pair_newton(c, xe, out.tracks, out.iterations)) return out;
   // Robust path. The equations are symmetric under (beta_o, beta_i, X'e) -> (-beta_i, -beta_o, -X'e),
@@ -264,6 +264,8 @@ const char* to_string(Status s) {
     case Status::NotSteerable: return "not_steerable";
     case Status::RadiusUnreachable: return "radius_unreachable";
     case Status::PowerBeyondSteering: return "power_beyond_steering_limit";
+    case Status::EnginePowerExceeded: return "engine_power_exceeded";
+    case Status::NumericalFailure: return "numerical_failure";
   }
   return "unknown";
 }
@@ -285,6 +287,12 @@ Model::Model(Vehicle vehicle, Terrain terrain) : vehicle_(std::move(vehicle)), t
   L_ = vehicle_.semi_length_m();
   C_ = vehicle_.semi_track_m();
   c_ = C_ / L_;
+  // Far outside this the method has no meaning (a track 10^3 times longer than wide, or the reverse),
+  // and C/L underflows or overflows for extreme lengths.
+  if (!(c_ >= 1e-3 && c_ <= 1e3))
+    throw ConfigError({}, "vehicle.track.gauge_m",
+                      fmt::format("expected gauge_m / contact_length_m within [0.001, 1000], got {:g} / {:g} = {:g}",
+                                  vehicle_.track.gauge_m, vehicle_.track.contact_length_m, c_));
   limit_ = steady::operating_condition_limit(c_);
 }
 
@@ -417,6 +425,7 @@ SteadyResult Model::solve_for_power(const SteadyCase& c) const {
                                  P / 1e3, bottom.power_required_W / 1e3, lo);
     return bottom;
   }
+  if (!(lo < a_hi)) return top;  // the bracket closed to rounding: the top end already meets the power
   boost::uintmax_t iters = 100;
   const auto [a0, a1] = boost::math::tools::toms748_solve(
       excess, lo, a_hi, bottom.power_required_W - P, top.power_required_W - P,
@@ -426,9 +435,42 @@ SteadyResult Model::solve_for_power(const SteadyCase& c) const {
   return r;
 }
 
+SteadyResult Model::finish(SteadyResult r) const {
+  const double numbers[] = {r.geometric_ratio, r.operating_condition, r.operating_condition_limit, r.speed_mps,
+                            r.acceleration_mps2};
+  const double computed[] = {r.tracks.beta_outer, r.tracks.beta_inner, r.tracks.force_outer, r.tracks.force_inner,
+                             r.tracks.moment_outer, r.tracks.moment_inner, r.normal_load_per_track_N, r.force_outer_N,
+                             r.force_inner_N, r.torque_outer_Nm, r.torque_inner_Nm, r.steer_ratio, r.radius_m,
+                             r.yaw_rate_radps, r.sprocket_speed_outer_radps, r.sprocket_speed_inner_radps,
+                             r.slip_factor, r.power_regenerative_W, r.power_non_regenerative_W, r.power_required_W,
+                             r.lateral_acceleration_mps2};
+  bool finite = true;
+  for (double x : numbers) finite = finite && std::isfinite(x);
+  if (r.ok())
+    for (double x : computed) finite = finite && std::isfinite(x);
+  if (!finite) {
+    SteadyResult bad;
+    bad.status = Status::NumericalFailure;
+    bad.message = "a derived quantity is not finite (inputs at the edge of the floating-point range)";
+    bad.geometric_ratio = std::isfinite(c_) ? c_ : 0.0;
+    bad.operating_condition_limit = std::isfinite(limit_) ? limit_ : 0.0;
+    bad.speed_mps = std::isfinite(r.speed_mps) ? r.speed_mps : 0.0;
+    bad.acceleration_mps2 = std::isfinite(r.acceleration_mps2) ? r.acceleration_mps2 : 0.0;
+    return bad;
+  }
+  const double engine_W = vehicle_.driveline.engine_power_kW * 1e3;
+  if (r.ok() && engine_W > 0.0 && r.power_required_W > engine_W * (1.0 + 1e-12)) {
+    r.status = Status::EnginePowerExceeded;
+    r.message = fmt::format("the turn needs {:.1f} kW at the sprockets, more than the engine's {:g} kW "
+                            "(vehicle driveline.engine_power_kW)",
+                            r.power_required_W / 1e3, vehicle_.driveline.engine_power_kW);
+  }
+  return r;
+}
+
 SteadyResult Model::solve(const SteadyCase& c) const {
   schema::validate(c);
-  return c.available_power_kW ? solve_for_power(c) : evaluate(c, c.acceleration_mps2);
+  return finish(c.available_power_kW ? solve_for_power(c) : evaluate(c, c.acceleration_mps2));
 }
 
 SteadyResult solve(const Vehicle& vehicle, const Terrain& terrain, const SteadyCase& c) {
@@ -449,7 +491,8 @@ std::vector<SteadyResult> Model::solve_batch(std::span<const SteadyCase> cases) 
   }
   std::vector<SteadyResult> out;
   out.reserve(cases.size());
-  for (const auto& c : cases) out.push_back(c.available_power_kW ? solve_for_power(c) : evaluate(c, c.acceleration_mps2));
+  for (const auto& c : cases)
+    out.push_back(finish(c.available_power_kW ? solve_for_power(c) : evaluate(c, c.acceleration_mps2)));
   return out;
 }
 
