@@ -36,22 +36,34 @@ struct RunOptions {
 class CsvStream {
  public:
   CsvStream(const std::string& dir, const std::string& name) : final_(dir + "/" + name), tmp_(final_ + ".tmp") {
+    register_temp_file(tmp_);  // an interrupted run removes it (signal handler)
     f_ = std::fopen(tmp_.c_str(), "w");
-    if (!f_) throw UsageError("cannot write " + tmp_);
+    if (!f_) {
+      unregister_temp_file(tmp_);
+      throw UsageError("cannot write " + tmp_);
+    }
   }
   ~CsvStream() {
     if (f_) close();
   }
-  void write(const fmt::memory_buffer& b) { std::fwrite(b.data(), 1, b.size(), f_); }
+  CsvStream(const CsvStream&) = delete;
+  CsvStream& operator=(const CsvStream&) = delete;
+  void write(const fmt::memory_buffer& b) {
+    if (std::fwrite(b.data(), 1, b.size(), f_) != b.size()) ok_ = false;
+  }
   void close() {
-    std::fclose(f_);
+    if (std::fclose(f_) != 0) ok_ = false;
     f_ = nullptr;
-    std::rename(tmp_.c_str(), final_.c_str());
+    if (ok_) std::rename(tmp_.c_str(), final_.c_str());
+    else std::remove(tmp_.c_str());
+    unregister_temp_file(tmp_);
+    if (!ok_) throw UsageError("cannot write " + final_ + " (disk full?)");
   }
 
  private:
   std::string final_, tmp_;
   std::FILE* f_ = nullptr;
+  bool ok_ = true;
 };
 
 void put_number(fmt::memory_buffer& b, double v) {
@@ -273,11 +285,13 @@ int run_scenarios(const RunOptions& o) {
   for (const auto& f : o.scenarios) analysis::prepare_scenario(f, o.sets);
   int worst = kOk;
   std::vector<std::string> dirs;
-  for (const auto& f : o.scenarios) {
+  const auto names = unique_output_names(o.scenarios);  // two x.yaml in different folders never share one
+  for (std::size_t i = 0; i < o.scenarios.size(); ++i) {
+    const auto& f = o.scenarios[i];
     RunOptions one = o;
     one.scenario = f;
     if (!o.out_dir.empty()) {
-      one.out_dir = o.out_dir + "/" + std::filesystem::path(f).stem().string();
+      one.out_dir = o.out_dir + "/" + names[i];
       dirs.push_back(one.out_dir);
     }
     one.plot = false;
@@ -334,6 +348,15 @@ struct StudyOptions {
 // (full braking) and CPU time, as in seed 000 Figs. 6.6 and 6.7.
 int run_timestep_study(const StudyOptions& o) {
   const auto steps = parse_values(o.steps, "--steps");
+  for (double dt : steps) {  // every step is checked before anything runs or is written
+    auto check = sim::IntegratorOptions{};
+    check.fixed_step_s = dt;
+    try {
+      schema::validate(check);
+    } catch (const ConfigError& e) {
+      throw UsageError(fmt::format("option --steps: {}", e.problem()));
+    }
+  }
   auto prep = dynamics::prepare_run(o.scenario, o.sets);
   if (!prep.calibration_failure.empty()) {
     fmt::print("stationary calibration: {}\n", prep.calibration_failure);
