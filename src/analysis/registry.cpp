@@ -57,11 +57,7 @@ const std::vector<ContactEntry>& contact_models() {
 }
 
 std::span<const schema::PolyOption> contact_options() {
-  static const std::vector<schema::PolyOption> options = [] {
-    std::vector<schema::PolyOption> o;
-    for (const auto& e : contact_models()) o.push_back({e.name, e.doc, e.make_params});
-    return o;
-  }();
+  static const std::vector<schema::PolyOption> options = schema::poly_options(contact_models());
   return options;
 }
 

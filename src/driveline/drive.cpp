@@ -39,11 +39,7 @@ const std::vector<DriveEntry>& drives() {
 }
 
 std::span<const schema::PolyOption> drive_options() {
-  static const std::vector<schema::PolyOption> options = [] {
-    std::vector<schema::PolyOption> o;
-    for (const auto& e : drives()) o.push_back({e.name, e.doc, e.make_params});
-    return o;
-  }();
+  static const std::vector<schema::PolyOption> options = schema::poly_options(drives());
   return options;
 }
 

@@ -135,12 +135,8 @@ analysis::PreparedScenario prepare_planar(const std::string& scenario_file, cons
   PreparedRun r = prepare_run(scenario_file, overrides);
   analysis::PreparedScenario p;
   p.file = scenario_file;
-  p.setup.name = r.scenario.name;
-  p.setup.description = r.scenario.description;
-  p.setup.model = "planar";
-  p.setup.duration_s = r.options.duration_s;
-  p.setup.integrator = r.options.integrator;
-  p.setup.output_interval_s = r.options.output_interval_s;
+  p.setup = analysis::RunSetup::of(r.scenario.name, r.scenario.description, "planar",
+                                   {r.options.duration_s, r.options.output_interval_s, r.options.integrator});
   const std::shared_ptr<const driveline::DriveModel> drive(std::move(r.drive));
   p.model = std::make_shared<const PlanarModel>(r.model, drive, r.options.initial, r.options.stability);
   nlohmann::json j;

@@ -65,12 +65,7 @@ analysis::PreparedScenario prepare_ride_scenario(const std::string& scenario_fil
   PreparedRide r = prepare_ride(scenario_file, overrides);
   analysis::PreparedScenario p;
   p.file = scenario_file;
-  p.setup.name = r.scenario.name;
-  p.setup.description = r.scenario.description;
-  p.setup.model = "ride";
-  p.setup.duration_s = r.options.duration_s;
-  p.setup.integrator = r.options.integrator;
-  p.setup.output_interval_s = r.options.output_interval_s;
+  p.setup = analysis::RunSetup::of(r.scenario.name, r.scenario.description, "ride", r.options);
   p.model = r.model;
   nlohmann::json j;
   j["scenario"] = io::to_json(r.scenario);

@@ -46,6 +46,9 @@ struct RunSetup {
   double duration_s = 10.0;
   sim::IntegratorOptions integrator;
   double output_interval_s = 0.01;
+  static RunSetup of(std::string name, std::string description, std::string model, const sim::SimulationOptions& o) {
+    return {std::move(name), std::move(description), std::move(model), o.duration_s, o.integrator, o.output_interval_s};
+  }
 };
 
 // A scenario loaded, validated and built, ready to run.

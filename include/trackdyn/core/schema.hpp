@@ -50,6 +50,14 @@ struct PolyOption {
   std::function<std::unique_ptr<ParamBlock>()> make_params;
 };
 
+// The PolyOptions of a registry (any range of entries with name, doc and make_params).
+template <class Entries>
+std::vector<PolyOption> poly_options(const Entries& entries) {
+  std::vector<PolyOption> o;
+  for (const auto& e : entries) o.push_back({e.name, e.doc, e.make_params});
+  return o;
+}
+
 // The chosen option's token and its parameter block (a group of the same name in files).
 struct Poly {
   std::string token;
