@@ -30,6 +30,7 @@ struct RunOptions {
   std::string scenario, out_dir;
   std::vector<std::string> sets;
   bool plot = false, quiet = false;
+  double max_csv_bytes = 2e9;  // refused before starting above this estimate
 };
 
 // Streams rows to DIR/name.tmp and renames on close: memory stays flat however long the run.
@@ -179,9 +180,23 @@ int run_scenario(const RunOptions& o) {
       fmt::print(stderr, "trackdyn: {}\n", prep.impossible);
     return kImpossible;
   }
+  try {
+    sim::check_budget(prep.options());
+  } catch (const ConfigError& e) {
+    throw e.with_file(o.scenario);
+  }
   std::unique_ptr<OutputDir> out;
   std::unique_ptr<CsvStream> csv;
   if (!o.out_dir.empty()) {
+    // Output decided before starting: rows on the grid (events add a few) times a generous row width.
+    const double interval = prep.setup.output_interval_s;
+    const double rows_est = interval > 0.0 ? prep.setup.duration_s / interval + 2.0 : 2.0;
+    const double bytes_est = rows_est * 12.0 * static_cast<double>(outputs.size() + 1);
+    if (bytes_est > o.max_csv_bytes)
+      throw UsageError(fmt::format("{}: output.interval_s = {:g} s over duration_s = {:g} s gives {:.3g} rows, about {:.3g} GB "
+                                   "of CSV, more than --max-csv-bytes = {:.3g} GB: use a longer output.interval_s",
+                                   o.scenario, interval, prep.setup.duration_s, rows_est, bytes_est / 1e9,
+                                   o.max_csv_bytes / 1e9));
     out = std::make_unique<OutputDir>(o.out_dir);
     csv = std::make_unique<CsvStream>(o.out_dir, "timeseries.csv");
     fmt::memory_buffer b;
@@ -195,7 +210,14 @@ int run_scenario(const RunOptions& o) {
   fmt::memory_buffer buf;
   long rows = 0;
   SummaryAccumulator stats(prep.summary, outputs);
+  std::string infinite;  // the first output that became infinite (a number no physics gives): a failure
   auto on_sample = [&](const sim::Sample& s) {
+    if (infinite.empty())
+      for (std::size_t k = 0; k < s.y.size(); ++k)
+        if (std::isinf(s.y[k])) {
+          infinite = fmt::format("output {} became infinite at t = {:.6g} s", outputs[k].name, s.t);
+          break;
+        }
     stats.add(s.t, s.y);
     if (!csv) return;
     row(buf, model, is_mode, s);
@@ -216,13 +238,19 @@ int run_scenario(const RunOptions& o) {
     csv->close();
   }
 
+  auto status = res.status;
+  std::string message = res.message;
+  if (!infinite.empty() && status != sim::Status::IntegratorFailed) {
+    status = sim::Status::IntegratorFailed;
+    message = infinite + " (inputs whose derived quantities overflow?)";
+  }
   nlohmann::json j = nlohmann::json::parse(prep.inputs_json);
   j["command"] = "trackdyn run";
   j["scenario_file"] = o.scenario;
   j["model"] = std::string(model.name());
-  j["status"] = sim::to_string(res.status);
-  j["message"] = res.message;
-  j["stable"] = res.status == sim::Status::Completed;
+  j["status"] = sim::to_string(status);
+  j["message"] = message;
+  j["stable"] = status == sim::Status::Completed;
   j["t_end_s"] = res.t_end;
   auto events = nlohmann::json::array();
   for (const auto& e : res.events)
@@ -254,7 +282,7 @@ int run_scenario(const RunOptions& o) {
     const nlohmann::json summary = stats.json();
     for (const auto& [k, v] : summary.items())
       if (v.is_number()) fmt::print(", {} {:.4g}", k, v.get<double>());
-    fmt::print("\n  status: {}{}{}\n", sim::to_string(res.status), res.message.empty() ? "" : ": ", res.message);
+    fmt::print("\n  status: {}{}{}\n", sim::to_string(status), message.empty() ? "" : ": ", message);
     fmt::print("  {} steps, {} RHS evaluations, {:.2f} ms CPU\n", res.stats.steps, res.stats.rhs_evaluations, 1e3 * cpu);
   }
   if (out && o.plot) {
@@ -265,12 +293,12 @@ int run_scenario(const RunOptions& o) {
     }
   }
   if (!o.quiet && out) fmt::print("  wrote {}/timeseries.csv, summary.json{}\n", o.out_dir, o.plot ? " and PNG plots" : "");
-  if (res.status == sim::Status::IntegratorFailed) {
-    if (o.quiet) fmt::print(stderr, "trackdyn: integrator failed: {}\n", res.message);
+  if (status == sim::Status::IntegratorFailed) {
+    if (o.quiet) fmt::print(stderr, "trackdyn: integrator failed: {}\n", message);
     return kInternal;
   }
-  if (res.status == sim::Status::Unstable && o.quiet) fmt::print(stderr, "trackdyn: unstable: {}\n", res.message);
-  return res.status == sim::Status::Completed ? kOk : kImpossible;
+  if (status == sim::Status::Unstable && o.quiet) fmt::print(stderr, "trackdyn: unstable: {}\n", message);
+  return status == sim::Status::Completed ? kOk : kImpossible;
 }
 }  // namespace
 
@@ -334,6 +362,9 @@ void add_run_commands(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out_dir, "write timeseries.csv and summary.json to this folder");
   cmd->add_flag("--plot", o->plot, "also write PNG plots (needs --out)");
   cmd->add_flag("--quiet,-q", o->quiet, "no report on stdout, no progress");
+  cmd->add_option("--max-csv-bytes", o->max_csv_bytes,
+                  "refuse a run whose CSV would be larger than this (estimated before starting; default 2e9)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([o, &exit_code] { exit_code = run_scenarios(*o); });
 }
 

@@ -83,7 +83,10 @@ static void BM_StartFromRest10s(benchmark::State& state) {
   static const auto prep = analysis::prepare_scenario(TRACKDYN_EXAMPLES_DIR "/scenarios/start_from_rest_then_turn.yaml");
   auto opt = prep.options();
   opt.output_interval_s = 0.0;
-  opt.integrator.method = implicit ? sim::IntegrationMethod::Cvode : sim::IntegrationMethod::Dopri5;
+  if (!implicit) {  // the explicit method with its default options
+    opt.integrator.method = sim::IntegrationMethod::Dopri5;
+    opt.integrator.max_step_s = sim::IntegratorOptions{}.max_step_s;
+  }
   for (auto _ : state) {
     auto res = sim::simulate(*prep.model, opt);
     benchmark::DoNotOptimize(res);

@@ -180,5 +180,19 @@ for delay in 0.3 0.6 1.0 1.5 2.5; do
 done
 check "SIGTERM removes *.tmp" test "$leftovers" -eq 0
 
+# Work and output decided before starting (transient runs)
+check "tiny output interval exit 2" run 2 run "$bt" --set output.interval_s=1e-9 --out "$work/o_rows"
+check "tiny output interval named" contains "$err" "output.interval_s = 1e-09 s"
+check "tiny output interval writes nothing" empty_dir "$work/o_rows"
+check "1e6 s at 100 Hz exit 2" run 2 run "$bt" --set duration_s=1e6 --out "$work/o_long"
+check "1e6 s writes nothing" empty_dir "$work/o_long"
+check "fixed step budget exit 2" run 2 run "$bt" --set integrator.method=fixed_rk4 --set integrator.fixed_step_s=1e-6 --set duration_s=100
+check "fixed step budget named" contains "$err" "integrator.fixed_step_s"
+check "step budget exhausted exit 1" run 1 run "$bt" --set integrator.max_steps=20
+check "step budget names time and state" contains "$out" "state at t ="
+check "RK4 blow-up is an integrator failure" run 1 run "$bt" --set integrator.method=fixed_rk4 --set integrator.fixed_step_s=1
+check "study --steps 0 exit 2" run 2 study timestep "$bt" --steps 0 --out "$work/o_steps"
+check "study --steps 0 writes nothing" empty_dir "$work/o_steps"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -178,6 +178,7 @@ TEST(Integrators, CvodeAgreesWithDopri5OnTheStiffStartAndTheBrakeTurn) {
     o.output_interval_s = 0.0;
     o.integrator.relative_tolerance = 1e-8;
     o.integrator.absolute_tolerance = 1e-10;
+    o.integrator.method = sim::IntegrationMethod::Dopri5;
     const auto a = sim::simulate(*prep.model, o);
     o.integrator.method = sim::IntegrationMethod::Cvode;
     const auto b = sim::simulate(*prep.model, o);

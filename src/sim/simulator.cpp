@@ -312,8 +312,8 @@ struct Simulator::Impl {
       const double bp = next_breakpoint(t0);
       const double t_stop = std::min(t1, bp);
       const bool cut_bp = bp <= t1;  // a stepper stopping exactly at the breakpoint (cvode) also cuts
-      const State& y_stop = state_at(t_stop);
-      x_stop = y_stop;
+      if (cut_bp) x_stop = state_at(t_stop);
+      else x_stop = stepper->current_state();  // the step's end: no interpolation needed
       events_at(t_stop, x_stop, g_new);
       double t_event = t_stop;
       const int k = locate(t0, t_stop, state_at, t_event);
@@ -542,10 +542,22 @@ const Verdict& Simulator::verdict() const { return impl_->verdict; }
 const std::vector<Event>& Simulator::events() const { return impl_->events; }
 const Stats& Simulator::stats() const { return impl_->stats; }
 
+void check_budget(const SimulationOptions& options) {
+  const auto& io = options.integrator;
+  schema::validate(IntegratorOptions(io));
+  if (io.method != IntegrationMethod::FixedRk4) return;
+  const double least_steps = options.duration_s / io.fixed_step_s;
+  if (least_steps > io.max_steps)
+    throw ConfigError({}, "integrator.fixed_step_s",
+                      fmt::format("{:g} s steps over {:g} s are {:.3g} steps, more than integrator.max_steps = {}",
+                                  io.fixed_step_s, options.duration_s, least_steps, io.max_steps));
+}
+
 SimulationResult simulate(const Model& model, const SimulationOptions& options, const SampleObserver& on_sample,
                           const ProgressObserver& on_progress, std::unique_ptr<ModelData> data) {
   if (!(options.duration_s > 0.0) || !std::isfinite(options.duration_s))
     throw ConfigError({}, "duration_s", fmt::format("expected a duration > 0 s, got {}", options.duration_s));
+  check_budget(options);
   Simulator sim(model, options.integrator, std::move(data));
   sim.set_progress(on_progress, options.duration_s);
   sim.set_sampling(options.output_interval_s, on_sample);

@@ -143,6 +143,10 @@ struct SimulationResult {
   Verdict verdict;
 };
 
+// Work decided before starting: throws ConfigError when a run could not finish within its budget
+// (fixed-step count above integrator.max_steps). simulate() calls it; front ends call it before writing.
+void check_budget(const SimulationOptions& options);
+
 // Runs `model` from its initial state to duration_s. Samples at t = 0, k * interval, events and the end.
 SimulationResult simulate(const Model& model, const SimulationOptions& options, const SampleObserver& on_sample = {},
                           const ProgressObserver& on_progress = {}, std::unique_ptr<ModelData> data = nullptr);
