@@ -52,13 +52,7 @@ TrackForces BristleContact::evaluate(const TrackKinematics& k, const TrackLoad& 
   f.lateral_N = ft;
   f.moment_Nm = m;
   f.drive_torque_Nm = fl * p_.drive_wheel_radius_m;
-  if (std::abs(w) < 1e-12) {
-    f.spin_pole_at_infinity = true;
-  } else {
-    f.spin_pole_at_infinity = false;
-    f.spin_pole_x_m = -k.vy_mps / w;
-    f.spin_pole_y_m = sx / w;
-  }
+  set_spin_pole(k, f);
   return f;
 }
 

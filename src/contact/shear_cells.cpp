@@ -15,7 +15,6 @@ namespace trackdyn::contact {
 
 namespace {
 
-constexpr double kPoleYawRate = 1e-12;       // as the track module
 constexpr double kMinBeltSpeed = 1e-12;      // m/s, classic formulation: floor of |V_t| in t = d / |V_t|
 constexpr double kMaxUtilisation = 1.0 - 1e-15;  // for j = -K ln(1 - |s|) in diagnostics
 constexpr std::size_t kMaxCells = 200000;
@@ -311,14 +310,7 @@ TrackForces ShearCellsContact::evaluate(const TrackKinematics& k, const TrackLoa
   f.moment_Nm = m;
   f.drive_torque_Nm = fx * geom_.drive_wheel_radius_m;
   f.load_status = status;
-  const double w = k.yaw_rate_radps, vt = k.belt_speed_mps;
-  if (std::abs(w) < kPoleYawRate) {
-    f.spin_pole_at_infinity = true;
-  } else {
-    f.spin_pole_at_infinity = false;
-    f.spin_pole_x_m = -k.vy_mps / w;
-    f.spin_pole_y_m = (k.vx_mps - vt) / w;
-  }
+  set_spin_pole(k, f);
   // Load moved off the end wheels by the span tensions (before any lift-off clamp).
   const auto [Tf, Tr] = span_tensions(tension);
   f.wheel_lift_N = load.normal_load_N > 0.0
@@ -327,7 +319,7 @@ TrackForces ShearCellsContact::evaluate(const TrackKinematics& k, const TrackLoa
   if (wheels)
     for (std::size_t q = 0; q < n; ++q) {
       const double xq = geom_.wheel_x_m[q], pa = N[q] * inv_wheel_area_[q] * area_;
-      wheels[q] = WheelForce{xq, N[q], -mu_l * pa * sx[q], -mu_t * pa * sy[q], k.vx_mps - vt, k.vy_mps + w * xq};
+      wheels[q] = WheelForce{xq, N[q], -mu_l * pa * sx[q], -mu_t * pa * sy[q], k.vx_mps - k.belt_speed_mps, k.vy_mps + k.yaw_rate_radps * xq};
     }
   return f;
 }

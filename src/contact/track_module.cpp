@@ -199,7 +199,12 @@ TrackForces evaluate(const TrackModuleParams& p, const TrackKinematics& k, const
     smooth ? friction<FrictionLaw::Smooth, false>(p, k, N, f, wheels)
            : friction<FrictionLaw::LinearSaturated, false>(p, k, N, f, wheels);
   f.drive_torque_Nm = f.longitudinal_N * p.drive_wheel_radius_m;  // eq. 3.17
-  // Spin pole: the sliding field (sx - w y, vy + w x) vanishes at x = -vy/w, y = sx/w.
+  set_spin_pole(k, f);
+  return f;
+}
+
+void set_spin_pole(const TrackKinematics& k, TrackForces& f) {
+  // The sliding field (sx - w y, vy + w x) vanishes at x = -vy/w, y = sx/w.
   const double w = k.yaw_rate_radps;
   if (std::abs(w) < kPoleYawRate) {
     f.spin_pole_at_infinity = true;
@@ -208,7 +213,6 @@ TrackForces evaluate(const TrackModuleParams& p, const TrackKinematics& k, const
     f.spin_pole_x_m = -k.vy_mps / w;
     f.spin_pole_y_m = (k.vx_mps - k.belt_speed_mps) / w;
   }
-  return f;
 }
 
 void validate(const TrackModuleParams& p) {

@@ -385,7 +385,8 @@ struct Simulator::Impl {
       // step far beyond the method's stability limit ends as a failure instead of "physics".
       if ((stats.steps & 3) == 1) {
         const double hh = 0.5 * (t_stop - t0);
-        State half(x.size());
+        State& half = x_stop;  // scratch of the step check (unused otherwise in the RK4 loop)
+        half.resize(x.size());
         rk.do_step(std::ref(rhs), x0, t0, half, hh);
         rk.do_step(std::ref(rhs), half, t0 + hh, tmp, hh);
         double worst = 0.0;

@@ -89,6 +89,10 @@ LoadStatus distribute_normal_load(const TrackModuleParams& p, const TrackLoad& l
 TrackForces evaluate(const TrackModuleParams& p, const TrackKinematics& k, const TrackLoad& load,
                      WheelForce* wheels = nullptr);
 
+// Spin pole of the pads' sliding field from the track kinematics (rigid track: the same for every contact
+// model): x = -vy/w, y = (vx - v_belt)/w, or at infinity for |w| < 1e-12 rad/s. Sets the three fields of f.
+void set_spin_pole(const TrackKinematics& k, TrackForces& f);
+
 // Throws ConfigError naming the field when parameters are invalid (n < 2, unsorted wheels, mu <= 0, ...).
 void validate(const TrackModuleParams& p);
 
