@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/analysis/run.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
 #include "trackdyn/io/csv_format.hpp"
 #include "trackdyn/sim/simulator.hpp"
@@ -151,6 +152,40 @@ static void BM_BrakeTurn10sOutputsOnly(benchmark::State& state) {
   benchmark::DoNotOptimize(sum);
 }
 BENCHMARK(BM_BrakeTurn10sOutputsOnly)->Unit(benchmark::kMillisecond);
+
+// What `trackdyn run` simulates for the kb = 1.3 run (analysis::run_prepared: the 100 Hz samples feed
+// the summary), without --out (Arg 0: only the summary's columns are computed) and with --out's CSV
+// writer streaming to a temporary file (Arg 1: every column, formatted and written). Their ratio is
+// the cost of the CSV as the CLI's CPU figure measures it, without the process's set-up.
+static void BM_BrakeTurn10sRun(benchmark::State& state) {
+  const auto& prep = brake_turn_scenario();
+  const bool csv = state.range(0) == 1;
+  std::FILE* f = csv ? std::tmpfile() : nullptr;
+  if (csv && !f) {
+    state.SkipWithError("no temporary file");
+    return;
+  }
+  io::OutputCsv table(*prep.model);
+  for (auto _ : state) {
+    if (f) std::rewind(f);
+    auto on_sample = [&](const sim::Sample& s) {
+      table.add_row(s.t, s.y);
+      if (table.full()) {
+        std::fwrite(table.text().data(), 1, table.size(), f);
+        table.clear();
+      }
+    };
+    auto res = analysis::run_prepared(prep, csv ? sim::SampleObserver(on_sample) : sim::SampleObserver());
+    if (f) {
+      std::fwrite(table.text().data(), 1, table.size(), f);
+      table.clear();
+    }
+    benchmark::DoNotOptimize(res);
+  }
+  if (f) std::fclose(f);
+  state.SetLabel(csv ? "--out (CSV)" : "no --out");
+}
+BENCHMARK(BM_BrakeTurn10sRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // One CSV number (7 significant digits): every output value of the kb = 1.3 run's 100 Hz samples
 // (50 000 numbers of all the run's magnitudes, in row order), formatted one after the other;

@@ -78,8 +78,19 @@ RunOutcome run_prepared(const PreparedScenario& prep, const sim::SampleObserver&
     checked.resize(outputs.size());
     std::iota(checked.begin(), checked.end(), std::size_t{0});
   }
+  // The largest magnitude of the checked outputs (NaN, "not defined here", is skipped: a < NaN is
+  // false): one vectorisable pass; only an infinite one is then looked for.
+  auto largest = [&](std::span<const double> y) {
+    double m = 0.0;
+    if (also) {
+      for (const double v : y) m = m < std::abs(v) ? std::abs(v) : m;
+    } else {
+      for (const std::size_t k : checked) m = m < std::abs(y[k]) ? std::abs(y[k]) : m;
+    }
+    return m;
+  };
   auto on_sample = [&](const sim::Sample& s) {
-    if (infinite.empty())
+    if (infinite.empty() && std::isinf(largest(s.y)))
       for (std::size_t k : checked)
         if (std::isinf(s.y[k])) {
           infinite = fmt::format("output {} became infinite at t = {:.6g} s", outputs[k].name, s.t);

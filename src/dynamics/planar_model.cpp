@@ -297,7 +297,7 @@ void PlanarModel::put_state_outputs(std::span<const double> x, std::span<double>
   y[4] = h.v_mps;
   y[5] = h.yaw_rate_radps;
   y[6] = side_slip(h) * kRadToDeg;
-  y[7] = std::hypot(h.u_mps, h.v_mps);
+  y[7] = std::sqrt(h.u_mps * h.u_mps + h.v_mps * h.v_mps);  // not hypot: speeds cannot overflow a square
   const auto ds = drive_state(x);
   std::copy(ds.begin(), ds.end(), y.end() - static_cast<std::ptrdiff_t>(ds.size()));
 }

@@ -12,8 +12,8 @@ namespace trackdyn::io {
 
 // Why hand-written: a 10 s run at 100 Hz writes 50 000 numbers; std::to_chars / fmt with a precision
 // cost ~100 ns each, several times the simulation itself. Here a value is scaled to a 7-digit integer
-// by one exact power of ten and rounded, its digits come from two table look-ups and are stored eight
-// at a time: ~60 instructions. Zero, |v| outside [1e-4, 1e7), NaN and infinities branch off.
+// by one exact power of ten and rounded, its digits come from two look-ups in a small table and are
+// stored eight at a time: ~60 instructions. Zero, |v| outside [1e-4, 1e7), NaN and infinities branch off.
 
 namespace {
 
@@ -30,18 +30,29 @@ constexpr double k2p52 = 0x1p52;
 // integers while the exact a 10^k does not (then the last digit may be one unit off).
 inline double round_int(double q) { return (q + k2p52) - k2p52; }
 
-// "0000" .. "9999": four ASCII digits per entry, the first in the lowest byte (so that a
-// little-endian store writes them in reading order). 40 kB; two look-ups give seven digits.
-constexpr auto kQuads = [] {
-  std::array<std::uint32_t, 10000> t{};
-  for (std::uint32_t i = 0; i < 10000; ++i)
-    t[i] = (0x30 + i / 1000) | (0x30 + i / 100 % 10) << 8 | (0x30 + i / 10 % 10) << 16 | (0x30 + i % 10) << 24;
+// "000" .. "999": three ASCII digits per entry, the first in the lowest byte (so that a little-endian
+// store writes them in reading order), the fourth byte zero. 4 kB, so it stays in the L1 cache beside
+// the model's data (a table of 4-digit groups, 40 kB, would need one look-up less but misses the cache
+// in a run that formats a row between integration steps).
+constexpr auto kTriples = [] {
+  std::array<std::uint32_t, 1000> t{};
+  for (std::uint32_t i = 0; i < 1000; ++i) t[i] = (0x30 + i / 100) | (0x30 + i / 10 % 10) << 8 | (0x30 + i % 10) << 16;
   return t;
 }();
 
-// n / 10^4 for n < 2^32 by a multiply and a shift (2^40 / 10^4 rounded up; exact in this range).
-inline std::uint32_t div10000(std::uint32_t n) {
-  return static_cast<std::uint32_t>((static_cast<std::uint64_t>(n) * 109951163ULL) >> 40);
+// n / 10^3 (n < 2^26) and n / 10^6 (n < 2^30) by a multiply and a shift (2^38 / 10^3 and 2^50 / 10^6
+// rounded up; exact in these ranges).
+inline std::uint32_t div1000(std::uint32_t n) {
+  return static_cast<std::uint32_t>((static_cast<std::uint64_t>(n) * 274877907ULL) >> 38);
+}
+inline std::uint32_t div1000000(std::uint32_t n) {
+  return static_cast<std::uint32_t>((static_cast<std::uint64_t>(n) * 1125899907ULL) >> 50);
+}
+
+// The six digits of n < 10^6 in ASCII, the first in the lowest byte, two zero bytes after them.
+inline std::uint64_t ascii6(std::uint32_t n) {
+  const std::uint32_t hi = div1000(n);
+  return kTriples[hi] | static_cast<std::uint64_t>(kTriples[n - hi * 1000]) << 24;
 }
 
 inline void store8(char* p, std::uint64_t w) {
@@ -66,8 +77,8 @@ inline char* put_digits(std::uint32_t m, int e, char* p) {
     ++e;
   }
   // The seven digits in ASCII (a zero byte after them) and their count without trailing zeros.
-  const std::uint32_t hi = div10000(m);  // three digits
-  const std::uint64_t ascii = (kQuads[hi] >> 8) | (static_cast<std::uint64_t>(kQuads[m - hi * 10000]) << 24);
+  const std::uint32_t first = div1000000(m);
+  const std::uint64_t ascii = (0x30 + first) | ascii6(m - first * 1000000) << 8;
   const int nd = (63 - __builtin_clzll(ascii - (kAsciiZeros >> 8))) / 8 + 1;  // the first digit is not 0
   if (e >= 6) [[unlikely]] {  // an integer: the 7 digits, then zeros
     store8(p, ascii | (0x30ULL << 56));
@@ -159,8 +170,7 @@ char* format_fixed6(double v, char* out) {
   char* p = std::to_chars(out, out + 32, m / 1000000).ptr;
   *p++ = '.';
   const auto f = static_cast<std::uint32_t>(m % 1000000);
-  const std::uint32_t hi = div10000(f);  // two digits
-  store8(p, (kQuads[hi] >> 16) | (static_cast<std::uint64_t>(kQuads[f - hi * 10000]) << 16));
+  store8(p, ascii6(f));
   return p + 6;
 }
 
@@ -192,14 +202,34 @@ char* OutputCsv::reserve(std::size_t extra) {
   return buf_.get() + size_;
 }
 
+// One number cell: a value bitwise equal to the previous row's in the same column (a constant load, a
+// mode's torque, an empty cell) copies that row's text instead of formatting it again. The copy moves 32
+// bytes whatever the length (loaded before stored, so an overlap cannot corrupt it; bytes past the
+// length are overwritten by what follows), which stays inside the room reserved for the row.
+inline char* OutputCsv::put_cell(std::size_t k, double v, char* p) {
+  *p++ = ',';
+  const std::uint64_t b = bits_of(v);
+  Memo& m = memo_[k];
+  if (b == m.bits && memo_valid_) {
+    char tmp[32];
+    std::memcpy(tmp, buf_.get() + m.offset, sizeof tmp);
+    std::memcpy(p, tmp, sizeof tmp);
+    return p + m.length;
+  }
+  char* e = put_number7(v, p);
+  m = {b, static_cast<std::uint32_t>(p - buf_.get()), static_cast<std::uint32_t>(e - p)};
+  return e;
+}
+
 void OutputCsv::add_row(double t, std::span<const double> y) {
+  if (memo_.size() < y.size()) {
+    memo_.resize(y.size());
+    memo_valid_ = false;
+  }
   char* p = format_fixed6(t, reserve(kRoom * (y.size() + 1)));
   std::size_t k = 0;
   for (const std::size_t mode_column : mode_columns_) {
-    for (const std::size_t end = std::min(mode_column, y.size()); k < end; ++k) {
-      *p++ = ',';
-      p = put_number7(y[k], p);
-    }
+    for (const std::size_t end = std::min(mode_column, y.size()); k < end; ++k) p = put_cell(k, y[k], p);
     if (k == y.size()) break;
     const auto name = model_.mode_name(static_cast<int>(y[k++]));
     size_ = static_cast<std::size_t>(p - buf_.get());
@@ -208,12 +238,10 @@ void OutputCsv::add_row(double t, std::span<const double> y) {
     std::memcpy(p, name.data(), name.size());
     p += name.size();
   }
-  for (; k < y.size(); ++k) {
-    *p++ = ',';
-    p = put_number7(y[k], p);
-  }
+  for (; k < y.size(); ++k) p = put_cell(k, y[k], p);
   *p++ = '\n';
   size_ = static_cast<std::size_t>(p - buf_.get());
+  memo_valid_ = true;
 }
 
 }  // namespace trackdyn::io

@@ -3,6 +3,7 @@
 // (`trackdyn run --out`) and the benchmarks share.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -37,17 +38,28 @@ char* format_fixed6(double v, char* out);
 // whenever full(), so memory stays flat however long the run (the buffer is allocated once).
 class OutputCsv {
  public:
-  explicit OutputCsv(const sim::Model& model, std::size_t chunk_bytes = 1 << 16);
+  explicit OutputCsv(const sim::Model& model, std::size_t chunk_bytes = 1 << 14);
   std::string header() const;
   // Appends one row; y.size() == model.output_variables().size().
   void add_row(double t, std::span<const double> y);
   std::string_view text() const { return {buf_.get(), size_}; }
   std::size_t size() const { return size_; }
   bool full() const { return size_ >= chunk_; }
-  void clear() { size_ = 0; }
+  void clear() {
+    size_ = 0;
+    memo_valid_ = false;  // the previous row's text is gone
+  }
 
  private:
   char* reserve(std::size_t extra);  // room for `extra` more characters; returns the end of the text
+  char* put_cell(std::size_t k, double v, char* p);
+  // Per column: the previous row's value (its bits) and where its text is in the buffer.
+  struct Memo {
+    std::uint64_t bits = 0;
+    std::uint32_t offset = 0, length = 0;
+  };
+  std::vector<Memo> memo_;
+  bool memo_valid_ = false;
   const sim::Model& model_;
   std::vector<std::size_t> mode_columns_;  // indices of outputs with unit "mode"
   std::unique_ptr<char[]> buf_;
