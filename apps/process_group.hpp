@@ -9,6 +9,21 @@
 
 namespace trackdyn::cli {
 
+// A counter shared by every process of a group (on rank 0): fetch_add(n) adds n and returns the value
+// before, atomically across processes, without rank 0 taking part (MPI one-sided).
+class SharedCounter {
+ public:
+  virtual ~SharedCounter() = default;
+  virtual long long fetch_add(long long n) {
+    const long long v = value_;
+    value_ += n;
+    return v;
+  }
+
+ private:
+  long long value_ = 0;
+};
+
 class ProcessGroup {
  public:
   virtual ~ProcessGroup() = default;
@@ -19,6 +34,9 @@ class ProcessGroup {
   virtual bool all_ok(bool ok) const { return ok; }
   // Rank 0 receives every rank's bytes, in rank order; the other ranks receive nothing.
   virtual std::vector<std::string> gather(const std::string& bytes) const { return {bytes}; }
+  // A new counter starting at 0 (a collective, like its destruction: every rank creates one and
+  // destroys it, in the same order relative to the other collectives).
+  virtual std::unique_ptr<SharedCounter> shared_counter() const { return std::make_unique<SharedCounter>(); }
 };
 
 // The group of this run. UsageError when a launcher started several processes but this executable has

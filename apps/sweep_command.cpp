@@ -18,6 +18,7 @@
 #include "trackdyn/analysis/parallel.hpp"
 #include "trackdyn/analysis/sweep.hpp"
 #include "trackdyn/core/version.hpp"
+#include "trackdyn/io/cache.hpp"
 #include "trackdyn/io/json.hpp"
 
 namespace trackdyn::cli {
@@ -109,33 +110,63 @@ int run_sweep_command(const SweepOptions& o) {
   }
   const auto& p = *plan;
   const std::size_t total = p.cases.size();
-  // Cases dealt to the ranks in turn (strided: neighbouring cases, often of similar cost, spread out).
-  std::vector<std::size_t> mine;
-  for (std::size_t i = static_cast<std::size_t>(world.rank()); i < total; i += static_cast<std::size_t>(world.size()))
-    mine.push_back(i);
-  const unsigned threads = analysis::worker_count(std::max<std::size_t>(mine.size(), 1),
+  // One process: every case in one parallel run. Several ranks: the cases in chunks of decreasing size
+  // (guided self-scheduling: a quarter of the remaining cases per rank, at least kMinChunk), each rank
+  // taking the next chunk from a shared counter when it has finished one. A rank on a slower or busier
+  // core takes fewer cases, and the ranks finish within about one small chunk of each other. The
+  // chunk boundaries are the same on every rank; results are placed by case index, so the table does
+  // not depend on which rank ran what.
+  std::vector<std::size_t> chunk_start{0};
+  if (world.size() > 1) {
+    constexpr std::size_t kMinChunk = 8;
+    const std::size_t share = 4 * static_cast<std::size_t>(world.size());
+    while (chunk_start.back() < total) {
+      const std::size_t rest = total - chunk_start.back();
+      chunk_start.push_back(chunk_start.back() + std::min(rest, std::max(kMinChunk, (rest + share - 1) / share)));
+    }
+  } else {
+    chunk_start.push_back(total);
+  }
+  const unsigned threads = analysis::worker_count(std::max<std::size_t>(total / static_cast<std::size_t>(world.size()), 1),
                                                   o.threads > 0 ? static_cast<unsigned>(o.threads) : world.size() > 1 ? 1u : 0u);
 
   const bool tty = world.root() && !o.quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
+  // Progress: the cases before rank 0's current chunk have been handed out (nearly all done), plus
+  // those of the chunk it has done.
+  std::size_t before = 0;
   auto on_progress = [&](const analysis::SweepProgress& pr) {
     const auto now = std::chrono::steady_clock::now();
-    if (pr.done != pr.total && now - last < std::chrono::milliseconds(200)) return;
+    const std::size_t done = std::min(total, before + pr.done);
+    if (done != total && now - last < std::chrono::milliseconds(200)) return;
     last = now;
     const double elapsed = seconds_since(t0);
-    const double eta = elapsed / static_cast<double>(pr.done) * static_cast<double>(pr.total - pr.done);
-    fmt::print(stderr, "\r  sweep: {}/{} cases{} ({:.1f} %), {} elapsed, ETA {}   ", pr.done, pr.total,
-               world.size() > 1 ? " of rank 0" : "", 100.0 * static_cast<double>(pr.done) / static_cast<double>(pr.total),
-               clock_text(elapsed), clock_text(eta));
+    const double eta = elapsed / static_cast<double>(std::max<std::size_t>(done, 1)) * static_cast<double>(total - done);
+    fmt::print(stderr, "\r  sweep: {}{}/{} cases ({:.1f} %), {} elapsed, ETA {}   ", world.size() > 1 ? "about " : "", done,
+               total, 100.0 * static_cast<double>(done) / static_cast<double>(total), clock_text(elapsed), clock_text(eta));
   };
   std::vector<analysis::CaseResult> results;
   error = nullptr;
   try {
-    results = analysis::run_cases(p, mine, threads, tty ? analysis::SweepProgressObserver(on_progress)
-                                                        : analysis::SweepProgressObserver());
+    const io::CacheScope cache;  // YAML files parsed once for all chunks
+    const auto counter = world.shared_counter();  // a collective: created and destroyed on every rank
+    try {
+      const auto chunks = static_cast<long long>(chunk_start.size() - 1);
+      for (long long c = counter->fetch_add(1); c < chunks; c = counter->fetch_add(1)) {
+        const auto k = static_cast<std::size_t>(c);
+        std::vector<std::size_t> mine(chunk_start[k + 1] - chunk_start[k]);
+        for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = chunk_start[k] + i;
+        before = world.size() > 1 ? chunk_start[k] : 0;
+        auto part = analysis::run_cases(p, mine, threads, tty ? analysis::SweepProgressObserver(on_progress)
+                                                              : analysis::SweepProgressObserver());
+        results.insert(results.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
+      }
+    } catch (...) {
+      error = std::current_exception();  // the counter is still destroyed on this rank (collectively)
+    }
   } catch (...) {
-    error = std::current_exception();
+    if (!error) error = std::current_exception();
   }
   if (tty) fmt::print(stderr, "\r{:80}\r", "");
   if (!world.all_ok(!error)) {

@@ -11,6 +11,42 @@
 namespace trackdyn::cli {
 
 namespace {
+// The counter in a one-sided window on rank 0 (MPI_Fetch_and_op under a passive-target epoch opened
+// once): on one machine OpenMPI's shared-memory window makes it an atomic add in shared memory.
+class MpiCounter final : public SharedCounter {
+ public:
+  MpiCounter() {
+    long long* base = nullptr;
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    const MPI_Aint bytes = rank == 0 ? static_cast<MPI_Aint>(sizeof(long long)) : 0;
+    if (MPI_Win_allocate(bytes, sizeof(long long), MPI_INFO_NULL, MPI_COMM_WORLD, &base, &win_) != MPI_SUCCESS)
+      throw std::runtime_error("MPI_Win_allocate failed");
+    if (rank == 0) {
+      MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, win_);
+      *base = 0;
+      MPI_Win_unlock(0, win_);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);  // set before anyone adds
+    MPI_Win_lock_all(0, win_);
+  }
+  ~MpiCounter() override {
+    MPI_Win_unlock_all(win_);
+    MPI_Win_free(&win_);
+  }
+  MpiCounter(const MpiCounter&) = delete;
+  MpiCounter& operator=(const MpiCounter&) = delete;
+  long long fetch_add(long long n) override {
+    long long before = 0;
+    MPI_Fetch_and_op(&n, &before, MPI_LONG_LONG, 0, 0, MPI_SUM, win_);
+    MPI_Win_flush(0, win_);
+    return before;
+  }
+
+ private:
+  MPI_Win win_ = MPI_WIN_NULL;
+};
+
 class MpiProcessGroup final : public ProcessGroup {
  public:
   MpiProcessGroup() {
@@ -36,6 +72,7 @@ class MpiProcessGroup final : public ProcessGroup {
   MpiProcessGroup& operator=(const MpiProcessGroup&) = delete;
 
   int rank() const override { return rank_; }
+  std::unique_ptr<SharedCounter> shared_counter() const override { return std::make_unique<MpiCounter>(); }
   int size() const override { return size_; }
 
   bool all_ok(bool ok) const override {
