@@ -44,9 +44,11 @@ std::string clock_text(double s) {
 }
 
 // Results of all ranks on rank 0, in case order (MessagePack of each other rank's results; rank 0's
-// own stay in memory).
+// own stay in memory), and how many cases each rank ran.
 std::vector<analysis::CaseResult> gather_results(const ProcessGroup& world, std::vector<analysis::CaseResult> mine,
-                                                 std::size_t total) {
+                                                 std::size_t total, std::vector<std::size_t>& per_rank) {
+  per_rank.assign(static_cast<std::size_t>(world.size()), 0);
+  per_rank[static_cast<std::size_t>(world.rank())] = mine.size();
   if (world.size() == 1) return mine;
   std::string bytes;
   if (!world.root()) {
@@ -67,7 +69,10 @@ std::vector<analysis::CaseResult> gather_results(const ProcessGroup& world, std:
   for (auto& r : mine) place(std::move(r));
   for (std::size_t k = 0; k < parts.size(); ++k)
     if (static_cast<int>(k) != world.rank())
-      for (const auto& j : nlohmann::json::from_msgpack(parts[k])) place(analysis::case_result_from_json(j));
+      for (const auto& j : nlohmann::json::from_msgpack(parts[k])) {
+        place(analysis::case_result_from_json(j));
+        ++per_rank[k];
+      }
   for (std::size_t i = 0; i < total; ++i)
     if (!seen[i]) throw std::runtime_error(fmt::format("MPI gather: case {} is missing", i));
   return all;
@@ -173,7 +178,8 @@ int run_sweep_command(const SweepOptions& o) {
     if (error) std::rethrow_exception(error);
     throw std::runtime_error("another MPI rank failed while running its cases");
   }
-  results = gather_results(world, std::move(results), total);
+  std::vector<std::size_t> per_rank;
+  results = gather_results(world, std::move(results), total, per_rank);
   const double wall = seconds_since(t0);
   if (!world.root()) return kOk;
 
@@ -199,6 +205,7 @@ int run_sweep_command(const SweepOptions& o) {
   j["wall_s"] = wall;
   j["threads_per_rank"] = threads;
   j["ranks"] = world.size();
+  j["cases_per_rank"] = per_rank;
   j["built_with_mpi"] = built_with_mpi();
   j["time_per_case_s"] = {{"prepare", total ? prepare_s / static_cast<double>(total) : 0.0},
                           {"simulate", total ? simulate_s / static_cast<double>(total) : 0.0}};

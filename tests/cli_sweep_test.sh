@@ -31,6 +31,19 @@ if [ -n "$mpiexec" ]; then
   "$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$bin" sweep "$work/small.yaml" --threads 2 --out "$work/p3" -q \
     >"$work/out" 2>"$work/err"
   check "2 ranks x 2 threads: same csv" cmp "$work/p1/sweep.csv" "$work/p3/sweep.csv"
+  # Enough cases for several chunks (at least 8 cases each), taken from the shared counter by three
+  # ranks in whatever order they finish: still the single-process table, and every case run once.
+  study many.yaml 'name: many
+parameters:
+  - {path: drive.cletrac.brake_factor, from: 1.2, to: 1.6, step: 0.1}
+  - {path: initial.speed_mps, from: 3, to: 6, step: 0.5}'
+  check "1 process, 35 cases" run 0 sweep "$work/many.yaml" --threads 1 --out "$work/m1" -q
+  "$mpiexec" --allow-run-as-root --oversubscribe -np 3 "$bin" sweep "$work/many.yaml" --out "$work/m3" -q \
+    >"$work/out" 2>"$work/err"; rc=$?
+  check "mpirun -np 3 exit 0" test "$rc" -eq 0
+  [ "$rc" -eq 0 ] || cat "$work/err"
+  check "3 ranks, chunks: same csv" cmp "$work/m1/sweep.csv" "$work/m3/sweep.csv"
+  check "3 ranks: every case counted once" test "$(/usr/bin/python3 -c 'import json,sys; print(sum(json.load(open(sys.argv[1]))["cases_per_rank"]))' "$work/m3/sweep.json")" -eq 35
   study bad.yaml 'parameters:
   - {path: cog.height_m, values: [1]}'
   "$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$bin" sweep "$work/bad.yaml" --out "$work/pbad" \
