@@ -44,13 +44,28 @@ struct LastForces {
   }
 };
 
+double side_slip(const HullState& h) { return std::atan2(h.v_mps, std::abs(h.u_mps)); }
+
+// The CoG side-slip angle atan(v / |u|) in degrees of the last (u, v) it was formed for: the monitor
+// and the outputs at a sample ask for it at the same state (a bitwise match only).
+struct SideSlipMemo {
+  double u = std::numeric_limits<double>::quiet_NaN(), v = 0.0, deg = 0.0;
+  double operator()(double u_now, double v_now) {
+    if (std::memcmp(&u, &u_now, sizeof u) != 0 || std::memcmp(&v, &v_now, sizeof v) != 0) {
+      u = u_now;
+      v = v_now;
+      deg = std::atan2(v_now, std::abs(u_now)) * kRadToDeg;
+    }
+    return deg;
+  }
+};
+
 struct PlanarData final : sim::ModelData {
   std::vector<contact::WheelForce> wl, wr;
   std::vector<double> dx;
   LastForces last;
+  SideSlipMemo side_slip_deg;
 };
-
-double side_slip(const HullState& h) { return std::atan2(h.v_mps, std::abs(h.u_mps)); }
 }  // namespace
 
 PlanarModel::PlanarModel(PlanarVehicle vehicle, std::shared_ptr<const driveline::DriveModel> drive, HullState initial,
@@ -246,7 +261,7 @@ void PlanarModel::outputs(double t, std::span<const double> x, int mode, sim::Mo
   const HullState h = hull_state(x);
   const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, d.wl.data(), d.wr.data());
   const auto dr = drive_->outputs(t, driveline::StateRef(drive_state(x), mode, data.inputs), drive_forces(e));
-  put_state_outputs(x, y);
+  put_state_outputs(x, d, y);
   std::size_t k = kStateOutputs;
   auto put = [&](double v) { y[k++] = v; };
   put(e.ax_mps2);
@@ -288,7 +303,7 @@ void PlanarModel::outputs(double t, std::span<const double> x, int mode, sim::Mo
   // the drive's states: written by put_state_outputs
 }
 
-void PlanarModel::put_state_outputs(std::span<const double> x, std::span<double> y) const {
+void PlanarModel::put_state_outputs(std::span<const double> x, sim::ModelData& data, std::span<double> y) const {
   const HullState h = hull_state(x);
   y[0] = h.x_m;
   y[1] = h.y_m;
@@ -296,7 +311,7 @@ void PlanarModel::put_state_outputs(std::span<const double> x, std::span<double>
   y[3] = h.u_mps;
   y[4] = h.v_mps;
   y[5] = h.yaw_rate_radps;
-  y[6] = side_slip(h) * kRadToDeg;
+  y[6] = static_cast<PlanarData&>(data).side_slip_deg(h.u_mps, h.v_mps);
   y[7] = std::sqrt(h.u_mps * h.u_mps + h.v_mps * h.v_mps);  // not hypot: speeds cannot overflow a square
   const auto ds = drive_state(x);
   std::copy(ds.begin(), ds.end(), y.end() - static_cast<std::ptrdiff_t>(ds.size()));
@@ -308,17 +323,17 @@ void PlanarModel::selected_outputs(double t, std::span<const double> x, int mode
   const bool state_only =
       std::all_of(columns.begin(), columns.end(), [&](std::size_t c) { return c < kStateOutputs || c >= drive_first; });
   if (state_only)
-    put_state_outputs(x, y);
+    put_state_outputs(x, data, y);
   else
     outputs(t, x, mode, data, y);
 }
 
-void PlanarModel::monitor(double t, std::span<const double> x, int, sim::ModelData&, sim::Verdict& v) const {
+void PlanarModel::monitor(double t, std::span<const double> x, int, sim::ModelData& data, sim::Verdict& v) const {
   if (v.indicator.empty()) v.indicator = "max_side_slip_deg";
   // Below the minimum speed the side-slip angle is not judged (compared squared: no square root).
   const double min_speed = stability_.min_speed_mps;
   if (x[3] * x[3] + x[4] * x[4] < min_speed * min_speed) return;
-  const double b = std::abs(std::atan2(x[4], std::abs(x[3]))) * kRadToDeg;
+  const double b = std::abs(static_cast<PlanarData&>(data).side_slip_deg(x[3], x[4]));
   const bool new_max = b > v.indicator_max;
   v.indicator_max = std::max(v.indicator_max, b);
   const bool became_unstable = b > stability_.max_side_slip_deg && !v.unstable;

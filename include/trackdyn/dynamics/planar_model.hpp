@@ -91,7 +91,7 @@ class PlanarModel final : public sim::Model {
   HullEvaluation evaluate(double t, std::span<const double> x, int mode, std::span<const double> inputs,
                           std::span<double> dxdt, contact::WheelForce* wl, contact::WheelForce* wr) const;
   // Writes the state-only columns: the first kStateOutputs and the drive's states (the last columns).
-  void put_state_outputs(std::span<const double> x, std::span<double> y) const;
+  void put_state_outputs(std::span<const double> x, sim::ModelData& data, std::span<double> y) const;
   static constexpr std::size_t kStateOutputs = 8;  // x_m ... speed_mps
   PlanarVehicle m_;
   std::shared_ptr<const driveline::DriveModel> drive_;
