@@ -215,3 +215,31 @@ TEST(YamlReadCache, OverridesApplyToACopyOfTheCachedRead) {
     EXPECT_NE(std::string(e.what()).find("mass_kg"), std::string::npos) << e.what();
   }
 }
+
+// The binary cache key of schema'd structs: a function of the values only, every field in it, the
+// skipped paths out of it; scenarios with a poly (drive) block go through its parameters too.
+TEST(KeyWriter, EqualValuesEqualKeysAndEveryFieldCounts) {
+  const auto key = [](const auto& value, std::vector<std::string> skip = {}) {
+    schema::KeyWriter w(std::move(skip));
+    schema::append_key(value, w);
+    return w.key;
+  };
+  const Vehicle v = load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml");
+  EXPECT_EQ(key(v), key(Vehicle(v)));
+  EXPECT_EQ(key(v), key(load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml")));
+  // Each of several fields, changed alone, changes the key; a skipped one does not.
+  for (const std::string set : {"mass_kg=12000", "cog.height_m=0.81", "track.road_wheels.count=7", "name=other"}) {
+    const Vehicle changed = load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml", {set});
+    EXPECT_NE(key(v), key(changed)) << set;
+  }
+  const Vehicle renamed = load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml", {"name=other"});
+  EXPECT_EQ(key(v, {"name"}), key(renamed, {"name"}));
+  const Vehicle heavier = load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml", {"cog.height_m=0.81"});
+  EXPECT_EQ(key(v, {"cog"}), key(heavier, {"cog"}));  // a skipped group: nothing under it counts
+  EXPECT_NE(key(v, {"cog.x_m"}), key(heavier, {"cog.x_m"}));
+  // The drive's own parameters (a block chosen at run time) are in the key.
+  const auto a = dynamics::prepare_run(TRACKDYN_EXAMPLES_DIR "/scenarios/brake_turn_kb1.3.yaml");
+  const auto b = dynamics::prepare_run(TRACKDYN_EXAMPLES_DIR "/scenarios/brake_turn_kb1.3.yaml", {"drive.cletrac.planetary_ratio=0.25"});
+  EXPECT_NE(key(a.scenario), key(b.scenario));
+  EXPECT_EQ(key(a.scenario), key(dynamics::prepare_run(TRACKDYN_EXAMPLES_DIR "/scenarios/brake_turn_kb1.3.yaml").scenario));
+}

@@ -37,14 +37,16 @@ std::pair<T, std::string> load_part(const io::YamlReader& scenario, const io::Do
 // What determines the stationary calibration of a run: vehicle, terrain and the scenario without the
 // fields that only the run uses (a field added to Scenario is in the key unless listed here).
 std::string calibration_key(const PreparedRun& r) {
-  nlohmann::json s = io::to_json(r.scenario);
-  for (const char* f : {"name", "description", "duration_s", "initial", "integrator", "output"}) s.erase(f);
-  if (s["drive"].contains("cletrac"))
-    for (const char* f : {"brake_factor", "engine_torque_Nm", "brake_torque_Nm"}) s["drive"]["cletrac"].erase(f);
-  // MessagePack: exact doubles, and much cheaper to write than JSON text.
-  const auto bytes = nlohmann::json::to_msgpack(
-      nlohmann::json{{"scenario", s}, {"vehicle", io::to_json(r.vehicle)}, {"terrain", io::to_json(r.terrain)}});
-  return {bytes.begin(), bytes.end()};
+  schema::KeyWriter w({"name", "description", "duration_s", "initial", "integrator", "output",
+                       "drive.cletrac.brake_factor", "drive.cletrac.engine_torque_Nm", "drive.cletrac.brake_torque_Nm"});
+  schema::append_key(r.scenario, w);
+  w.enter("vehicle", {}, true);
+  schema::append_key(r.vehicle, w);
+  w.leave();
+  w.enter("terrain", {}, true);
+  schema::append_key(r.terrain, w);
+  w.leave();
+  return std::move(w.key);
 }
 }  // namespace
 

@@ -28,6 +28,7 @@ namespace trackdyn::schema {
 class Validator;
 class Setter;
 class Describer;
+class KeyWriter;
 
 // A schema'd struct behind a type-erased handle, for parameter groups chosen at run time from a
 // registry (the contact model's own parameters, ...). Made by io::make_block<T>() (io/param_block.hpp).
@@ -40,6 +41,7 @@ class ParamBlock {
   virtual void accept(Describer& a) = 0;
   virtual void accept(io::YamlReader& a) = 0;
   virtual void accept(io::JsonWriter& a) = 0;
+  virtual void accept(KeyWriter& a) = 0;
   virtual void check() const = 0;  // the struct's cross-field check, if it has one
 };
 
@@ -383,6 +385,97 @@ class Setter : public ArchiveBase<Setter> {
   std::string target_, value_;
   bool applied_ = false;
 };
+
+// Appends the exact values of a struct to `key`: every field in visit order (numbers as their bytes,
+// strings and lists with their lengths), group boundaries and the presence of optional groups marked.
+// Equal values give equal keys and different values different keys: a cache key for results that the
+// values determine, far cheaper to make than a JSON or YAML text. Fields and groups whose dotted path
+// is in `skip` (and everything under a skipped group) are left out.
+class KeyWriter : public ArchiveBase<KeyWriter> {
+ public:
+  explicit KeyWriter(std::vector<std::string> skip = {}) : skip_(std::move(skip)) {}
+  std::string key;
+
+  void field(std::string_view name, double& v, const Spec&) { keep(name) && raw(v); }
+  void field(std::string_view name, int& v, const Spec&) { keep(name) && raw(v); }
+  void field(std::string_view name, bool& v, const Spec&) { keep(name) && raw(static_cast<char>(v)); }
+  void field(std::string_view name, std::string& v, const Spec&) { keep(name) && text(v); }
+  void field(std::string_view name, std::vector<double>& v, const Spec&) {
+    if (!keep(name)) return;
+    raw(v.size());
+    key.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));  // NOLINT: bytes of doubles
+  }
+  void field(std::string_view name, std::vector<std::string>& v, const Spec&) {
+    if (!keep(name)) return;
+    raw(v.size());
+    for (const auto& x : v) text(x);
+  }
+  void field(std::string_view name, std::optional<double>& v, const Spec&) {
+    if (!keep(name)) return;
+    raw(static_cast<char>(v.has_value()));
+    if (v) raw(*v);
+  }
+  void enum_field(std::string_view name, std::string& token, std::span<const std::string_view>, const Spec&) {
+    keep(name) && text(token);
+  }
+  void enter(std::string_view name, std::string_view, bool) {
+    if (skipping_ > 0 || skipped(name)) ++skipping_;
+    else key += '{';
+    path_.push(name);
+  }
+  void leave() {
+    path_.pop();
+    if (skipping_ > 0) --skipping_;
+    else key += '}';
+  }
+  std::size_t begin_list(std::string_view name, std::size_t n, std::string_view doc) {
+    enter(name, doc, true);
+    if (skipping_ == 0) raw(n);
+    return n;
+  }
+  bool has_group(std::string_view, bool present) {
+    if (skipping_ == 0) key += present ? '+' : '-';
+    return present;
+  }
+  const PathStack& path() const { return path_; }
+  template <class T>
+  void check_group(const T&) {}
+  void poly_check(const ParamBlock&) {}
+
+ private:
+  template <class T>
+  bool raw(const T& v) {
+    key.append(reinterpret_cast<const char*>(&v), sizeof v);  // NOLINT: the value's bytes
+    return true;
+  }
+  bool text(const std::string& v) {
+    raw(v.size());
+    key += v;
+    return true;
+  }
+  // Whether `name` at the current path is in the skip list (compared without forming the path).
+  bool skipped(std::string_view name) const {
+    const std::string& at = path_.current();
+    for (const auto& s : skip_) {
+      if (at.empty() ? s == name
+                     : s.size() == at.size() + 1 + name.size() && s.starts_with(at) && s[at.size()] == '.' &&
+                           std::string_view(s).substr(at.size() + 1) == name)
+        return true;
+    }
+    return false;
+  }
+  bool keep(std::string_view name) const { return skipping_ == 0 && !skipped(name); }
+  std::vector<std::string> skip_;
+  PathStack path_;
+  int skipping_ = 0;
+};
+
+// The KeyWriter key of a struct (copied: visiting takes a mutable struct).
+template <class T>
+void append_key(const T& value, KeyWriter& w) {
+  T copy = value;
+  copy.visit(w);
+}
 
 // One row of the parameter table in docs/ (and `trackdyn schema`).
 struct DocRow {
