@@ -357,7 +357,10 @@ std::vector<Warning> plausibility_warnings(const T& value, const std::string& pr
 // Applies one `dotted.path=value` override (the CLI's --set).
 class Setter : public ArchiveBase<Setter> {
  public:
-  Setter(std::string target, std::string value) : target_(std::move(target)), value_(std::move(value)) {}
+  // collect_paths: also list every path visited in known_paths (for the message when the target is
+  // not found; a second visit, so that the usual one forms no strings).
+  Setter(std::string target, std::string value, bool collect_paths = false)
+      : target_(std::move(target)), value_(std::move(value)), collect_(collect_paths) {}
   void field(std::string_view name, double& v, const Spec& spec);
   void field(std::string_view name, int& v, const Spec& spec);
   void field(std::string_view name, bool& v, const Spec& spec);
@@ -383,6 +386,7 @@ class Setter : public ArchiveBase<Setter> {
   bool matches(std::string_view name);
   PathStack path_;
   std::string target_, value_;
+  bool collect_ = false;
   bool applied_ = false;
 };
 
@@ -532,8 +536,11 @@ void set_field(T& value, const std::string& path, const std::string& text) {
   Setter s(path, text);
   value.visit(s);
   if (!s.applied()) {
+    T copy = value;
+    Setter c(path, text, true);
+    copy.visit(c);
     std::string known;
-    for (const auto& k : s.known_paths) {
+    for (const auto& k : c.known_paths) {
       if (!known.empty()) known += ", ";
       known += k;
     }
