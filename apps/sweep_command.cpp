@@ -43,21 +43,14 @@ std::string clock_text(double s) {
   return fmt::format("{:.0f} h {:02.0f} min", std::floor(s / 3600.0), std::fmod(s / 60.0, 60.0));
 }
 
-// Results of all ranks on rank 0, in case order (MessagePack of each other rank's results; rank 0's
+// Results of all ranks on rank 0, in case order (each other rank's results packed as bytes; rank 0's
 // own stay in memory), and how many cases each rank ran.
 std::vector<analysis::CaseResult> gather_results(const ProcessGroup& world, std::vector<analysis::CaseResult> mine,
                                                  std::size_t total, std::vector<std::size_t>& per_rank) {
   per_rank.assign(static_cast<std::size_t>(world.size()), 0);
   per_rank[static_cast<std::size_t>(world.rank())] = mine.size();
   if (world.size() == 1) return mine;
-  std::string bytes;
-  if (!world.root()) {
-    nlohmann::json a = nlohmann::json::array();
-    for (const auto& r : mine) a.push_back(analysis::to_json(r));
-    const auto packed = nlohmann::json::to_msgpack(a);
-    bytes.assign(packed.begin(), packed.end());
-  }
-  const auto parts = world.gather(bytes);
+  const auto parts = world.gather(world.root() ? std::string() : analysis::pack_results(mine));
   if (!world.root()) return {};
   std::vector<analysis::CaseResult> all(total);
   std::vector<bool> seen(total, false);
@@ -69,8 +62,8 @@ std::vector<analysis::CaseResult> gather_results(const ProcessGroup& world, std:
   for (auto& r : mine) place(std::move(r));
   for (std::size_t k = 0; k < parts.size(); ++k)
     if (static_cast<int>(k) != world.rank())
-      for (const auto& j : nlohmann::json::from_msgpack(parts[k])) {
-        place(analysis::case_result_from_json(j));
+      for (auto& r : analysis::unpack_results(parts[k])) {
+        place(std::move(r));
         ++per_rank[k];
       }
   for (std::size_t i = 0; i < total; ++i)

@@ -317,18 +317,23 @@ TEST(Sweep, TheTableIsIdenticalWhateverTheThreadCountAndTheSplit) {
   const auto one = sweep_csv(plan, run_sweep(plan, 1));
   EXPECT_EQ(sweep_csv(plan, run_sweep(plan, 2)), one);
   EXPECT_EQ(sweep_csv(plan, run_sweep(plan, 5)), one);
-  // Two "ranks" (strided halves), each result sent through JSON (MessagePack) and merged by index.
+  // Two "ranks" (strided halves), each one's results packed as bytes, unpacked and merged by index.
   std::vector<CaseResult> merged(plan.cases.size());
+  std::string last_packing;
   for (std::size_t rank = 0; rank < 2; ++rank) {
     std::vector<std::size_t> mine;
     for (std::size_t i = rank; i < plan.cases.size(); i += 2) mine.push_back(i);
-    for (const auto& r : run_cases(plan, mine, 1)) {
-      const auto bytes = nlohmann::json::to_msgpack(to_json(r));
-      auto back = case_result_from_json(nlohmann::json::from_msgpack(bytes));
-      merged[back.index] = std::move(back);
-    }
+    last_packing = pack_results(run_cases(plan, mine, 1));
+    for (auto& back : unpack_results(last_packing)) merged[back.index] = std::move(back);
   }
   EXPECT_EQ(sweep_csv(plan, merged), one);
+  // Bytes that are not a whole packing are an error, never a crash or a partial table.
+  for (std::size_t cut : {std::size_t{0}, std::size_t{5}, last_packing.size() / 2, last_packing.size() - 1})
+    EXPECT_THROW(unpack_results(std::string_view(last_packing).substr(0, cut)), std::runtime_error) << cut;
+  EXPECT_THROW(unpack_results(last_packing + "x"), std::runtime_error);
+  std::string huge = last_packing;
+  huge.replace(0, 8, std::string(8, '\xff'));  // a case count beyond the data
+  EXPECT_THROW(unpack_results(huge), std::runtime_error);
   // The header names the inputs and the columns sweep_columns describes.
   const auto header = one.substr(0, one.find('\n'));
   EXPECT_EQ(header.rfind("case,drive.cletrac.brake_factor,initial.speed_mps,status,message,", 0), 0u) << header;

@@ -6,6 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <type_traits>
 #include <filesystem>
 #include <mutex>
 #include <random>
@@ -210,8 +213,7 @@ const char* to_string(CaseStatus s) {
 }
 
 std::optional<CaseStatus> case_status_from(std::string_view s) {
-  for (auto c : {CaseStatus::Completed, CaseStatus::Unstable, CaseStatus::IntegratorFailed, CaseStatus::Impossible,
-                 CaseStatus::BadInput})
+  for (auto c : kCaseStatuses)
     if (s == to_string(c)) return c;
   return std::nullopt;
 }
@@ -524,72 +526,146 @@ std::string sweep_csv(const SweepPlan& plan, const std::vector<CaseResult>& resu
 
 nlohmann::json status_counts(const std::vector<CaseResult>& results) {
   nlohmann::json j = nlohmann::json::object();
-  for (auto s : {CaseStatus::Completed, CaseStatus::Unstable, CaseStatus::IntegratorFailed, CaseStatus::Impossible,
-                 CaseStatus::BadInput})
+  for (auto s : kCaseStatuses)
     j[to_string(s)] = std::count_if(results.begin(), results.end(), [&](const CaseResult& r) { return r.status == s; });
   return j;
 }
 
 namespace {
-nlohmann::json pairs_json(const std::vector<std::pair<std::string, double>>& p) {
-  auto a = nlohmann::json::array();
-  for (const auto& [k, v] : p) a.push_back({k, v});
-  return a;
-}
-std::vector<std::pair<std::string, double>> pairs_from(const nlohmann::json& a) {
-  std::vector<std::pair<std::string, double>> p;
-  for (const auto& e : a) p.emplace_back(e.at(0).get<std::string>(), e.at(1).get<double>());
-  return p;
-}
+// The binary form of case results: numbers as their bytes, strings and lists with their lengths.
+class Packer {
+ public:
+  std::string out;
+  template <class T>
+  void raw(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out.append(reinterpret_cast<const char*>(&v), sizeof v);  // NOLINT: the value's bytes
+  }
+  void text(const std::string& v) {
+    raw(static_cast<std::uint64_t>(v.size()));
+    out += v;
+  }
+  void pairs(const std::vector<std::pair<std::string, double>>& p) {
+    raw(static_cast<std::uint64_t>(p.size()));
+    for (const auto& [k, v] : p) {
+      text(k);
+      raw(v);
+    }
+  }
+};
+
+class Unpacker {
+ public:
+  explicit Unpacker(std::string_view in) : in_(in) {}
+  template <class T>
+  T raw() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T v;
+    std::memcpy(&v, take(sizeof v), sizeof v);
+    return v;
+  }
+  std::string text() {
+    const auto n = count();
+    return std::string(take(n), n);
+  }
+  std::size_t count() {  // a length, at most what is left (every element takes at least one byte)
+    const auto n = raw<std::uint64_t>();
+    if (n > in_.size()) throw std::runtime_error("case results: a length beyond the data");
+    return static_cast<std::size_t>(n);
+  }
+  std::vector<std::pair<std::string, double>> pairs() {
+    std::vector<std::pair<std::string, double>> p(count());
+    for (auto& [k, v] : p) {
+      k = text();
+      v = raw<double>();
+    }
+    return p;
+  }
+  bool done() const { return in_.empty(); }
+
+ private:
+  const char* take(std::size_t n) {
+    if (n > in_.size()) throw std::runtime_error("case results: data ends early");
+    const char* p = in_.data();
+    in_.remove_prefix(n);
+    return p;
+  }
+  std::string_view in_;
+};
 }  // namespace
 
-nlohmann::json to_json(const CaseResult& r) {
-  auto summary = nlohmann::json::array();
-  for (const auto& s : r.summary) summary.push_back({s.name, s.value ? nlohmann::json(*s.value) : nlohmann::json(nullptr)});
-  return {{"index", r.index},
-          {"status", to_string(r.status)},
-          {"message", r.message},
-          {"t_end_s", r.t_end_s},
-          {"unstable", r.unstable},
-          {"unstable_since_s", r.unstable_since_s ? nlohmann::json(*r.unstable_since_s) : nlohmann::json(nullptr)},
-          {"indicator", r.indicator},
-          {"indicator_max", r.indicator_max},
-          {"summary", summary},
-          {"first_events", pairs_json(r.first_events)},
-          {"event_count", r.event_count},
-          {"final_state", pairs_json(r.final_state)},
-          {"final_mode", r.final_mode},
-          {"steps", r.stats.steps},
-          {"rejected_steps", r.stats.rejected_steps},
-          {"rhs_evaluations", r.stats.rhs_evaluations},
-          {"prepare_s", r.prepare_s},
-          {"simulate_s", r.simulate_s}};
+std::string pack_results(const std::vector<CaseResult>& results) {
+  Packer p;
+  p.raw(static_cast<std::uint64_t>(results.size()));
+  for (const auto& r : results) {
+    p.raw(static_cast<std::uint64_t>(r.index));
+    p.raw(static_cast<std::int32_t>(r.status));
+    p.text(r.message);
+    p.raw(r.t_end_s);
+    p.raw(static_cast<char>(r.unstable));
+    p.raw(static_cast<char>(r.unstable_since_s.has_value()));
+    p.raw(r.unstable_since_s.value_or(0.0));
+    p.text(r.indicator);
+    p.raw(r.indicator_max);
+    p.raw(static_cast<std::uint64_t>(r.summary.size()));
+    for (const auto& v : r.summary) {
+      p.text(v.name);
+      p.raw(static_cast<char>(v.value.has_value()));
+      p.raw(v.value.value_or(0.0));
+    }
+    p.pairs(r.first_events);
+    p.raw(static_cast<std::uint64_t>(r.event_count));
+    p.pairs(r.final_state);
+    p.text(r.final_mode);
+    p.raw(r.stats.steps);
+    p.raw(r.stats.rejected_steps);
+    p.raw(r.stats.rhs_evaluations);
+    p.raw(r.prepare_s);
+    p.raw(r.simulate_s);
+  }
+  return std::move(p.out);
 }
 
-CaseResult case_result_from_json(const nlohmann::json& j) {
-  CaseResult r;
-  r.index = j.at("index").get<std::size_t>();
-  const auto status = case_status_from(j.at("status").get<std::string>());
-  if (!status) throw ConfigError({}, "status", "unknown case status '" + j.at("status").get<std::string>() + "'");
-  r.status = *status;
-  r.message = j.at("message").get<std::string>();
-  r.t_end_s = j.at("t_end_s").get<double>();
-  r.unstable = j.at("unstable").get<bool>();
-  if (!j.at("unstable_since_s").is_null()) r.unstable_since_s = j.at("unstable_since_s").get<double>();
-  r.indicator = j.at("indicator").get<std::string>();
-  r.indicator_max = j.at("indicator_max").get<double>();
-  for (const auto& e : j.at("summary"))
-    r.summary.push_back({e.at(0).get<std::string>(), e.at(1).is_null() ? std::nullopt : std::optional<double>(e.at(1).get<double>())});
-  r.first_events = pairs_from(j.at("first_events"));
-  r.event_count = j.at("event_count").get<std::size_t>();
-  r.final_state = pairs_from(j.at("final_state"));
-  r.final_mode = j.at("final_mode").get<std::string>();
-  r.stats.steps = j.at("steps").get<long>();
-  r.stats.rejected_steps = j.at("rejected_steps").get<long>();
-  r.stats.rhs_evaluations = j.at("rhs_evaluations").get<long>();
-  r.prepare_s = j.at("prepare_s").get<double>();
-  r.simulate_s = j.at("simulate_s").get<double>();
-  return r;
+std::vector<CaseResult> unpack_results(std::string_view bytes) {
+  Unpacker u(bytes);
+  std::vector<CaseResult> results(u.count());
+  for (auto& r : results) {
+    r.index = static_cast<std::size_t>(u.raw<std::uint64_t>());
+    const auto status = u.raw<std::int32_t>();
+    bool known = false;
+    for (auto s : kCaseStatuses)
+      if (static_cast<std::int32_t>(s) == status) {
+        r.status = s;
+        known = true;
+      }
+    if (!known) throw std::runtime_error(fmt::format("case results: unknown status {}", status));
+    r.message = u.text();
+    r.t_end_s = u.raw<double>();
+    r.unstable = u.raw<char>() != 0;
+    const bool since = u.raw<char>() != 0;
+    const double since_s = u.raw<double>();
+    if (since) r.unstable_since_s = since_s;
+    r.indicator = u.text();
+    r.indicator_max = u.raw<double>();
+    r.summary.resize(u.count());
+    for (auto& v : r.summary) {
+      v.name = u.text();
+      const bool has = u.raw<char>() != 0;
+      const double x = u.raw<double>();
+      if (has) v.value = x;
+    }
+    r.first_events = u.pairs();
+    r.event_count = static_cast<std::size_t>(u.raw<std::uint64_t>());
+    r.final_state = u.pairs();
+    r.final_mode = u.text();
+    r.stats.steps = u.raw<long>();
+    r.stats.rejected_steps = u.raw<long>();
+    r.stats.rhs_evaluations = u.raw<long>();
+    r.prepare_s = u.raw<double>();
+    r.simulate_s = u.raw<double>();
+  }
+  if (!u.done()) throw std::runtime_error("case results: bytes left over");
+  return results;
 }
 
 }  // namespace trackdyn::analysis

@@ -106,6 +106,8 @@ std::vector<std::vector<std::string>> study_cases(const Study& study, long long 
 
 // How a case ended.
 enum class CaseStatus { Completed, Unstable, IntegratorFailed, Impossible, BadInput };
+inline constexpr CaseStatus kCaseStatuses[] = {CaseStatus::Completed, CaseStatus::Unstable, CaseStatus::IntegratorFailed,
+                                               CaseStatus::Impossible, CaseStatus::BadInput};
 const char* to_string(CaseStatus s);
 std::optional<CaseStatus> case_status_from(std::string_view s);
 
@@ -174,8 +176,10 @@ std::string sweep_csv(const SweepPlan& plan, const std::vector<CaseResult>& resu
 // Per-status case counts, e.g. {"completed": 90, "unstable": 10, ...} (every status named).
 nlohmann::json status_counts(const std::vector<CaseResult>& results);
 
-// A case result as JSON and back (exact doubles), e.g. to send it between processes.
-nlohmann::json to_json(const CaseResult& r);
-CaseResult case_result_from_json(const nlohmann::json& j);
+// Case results as bytes and back (exact doubles), to send them between processes of one build (the
+// same byte order and type sizes: the ranks of one MPI run). unpack_results throws std::runtime_error
+// for bytes that are not such a packing (truncated, an unknown status, bytes left over).
+std::string pack_results(const std::vector<CaseResult>& results);
+std::vector<CaseResult> unpack_results(std::string_view bytes);
 
 }  // namespace trackdyn::analysis
