@@ -18,6 +18,7 @@
 #include "trackdyn/analysis/run.hpp"
 #include "trackdyn/core/version.hpp"
 #include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/io/cache.hpp"
 #include "trackdyn/io/files.hpp"
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/steady/charts.hpp"
@@ -28,7 +29,8 @@ namespace py = pybind11;
 using namespace trackdyn;
 
 namespace {
-py::object json_to_py(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+py::object json_text_to_py(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
+py::object json_to_py(const nlohmann::json& j) { return json_text_to_py(j.dump()); }
 py::array_t<double> array_of(const std::vector<double>& v) {
   return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
 }
@@ -113,10 +115,14 @@ RunRecord run_one(const RunRequest& rq, std::optional<double> output_interval_s,
   r.cols.resize(r.kept.size());
   try {
     // The CLI's run: the same summary, and an output that became infinite ends as integrator_failed.
-    auto out = analysis::run_prepared(r.prep, [&](const sim::Sample& s) {
-      r.t.push_back(s.t);
-      for (std::size_t j = 0; j < r.kept.size(); ++j) r.cols[j].push_back(s.y[r.kept[j]]);
-    });
+    // Only the kept columns are computed (all of them when none were named).
+    auto out = analysis::run_prepared(
+        r.prep,
+        [&](const sim::Sample& s) {
+          r.t.push_back(s.t);
+          for (std::size_t j = 0; j < r.kept.size(); ++j) r.cols[j].push_back(s.y[r.kept[j]]);
+        },
+        {}, {}, columns ? std::span<const std::size_t>(r.kept) : std::span<const std::size_t>());
     r.res = std::move(out.result);
     r.summary = std::move(out.summary);
   } catch (const ConfigError& e) {
@@ -131,7 +137,7 @@ py::dict record_to_py(RunRecord& r) {
   out["name"] = r.prep.setup.name;
   out["scenario"] = r.prep.file;
   out["model"] = r.prep.setup.model;
-  out["inputs"] = json_to_py(nlohmann::json::parse(r.prep.inputs_json));
+  out["inputs"] = json_text_to_py(r.prep.inputs_json);
   out["report"] = r.prep.report;
   if (!r.prep.impossible.empty()) {
     out["status"] = "impossible";
@@ -191,6 +197,7 @@ py::list run_batch(const std::vector<io::Document>& scenarios, const std::vector
   std::vector<RunRecord> records(scenarios.size());
   {
     py::gil_scoped_release release;
+    const io::CacheScope cache;  // each file parsed once per thread, shared calibrations (as in a sweep)
     analysis::parallel_for(scenarios.size(), threads, [&](std::size_t i) {
       const RunRequest rq{scenarios[i], overrides.empty() ? std::vector<std::string>{} : overrides[i]};
       records[i] = run_one(rq, output_interval_s, columns);
@@ -450,7 +457,7 @@ PYBIND11_MODULE(_trackdyn, m) {
     return variables(analysis::prepare_scenario(d, o).model->input_variables(), false);
   }, py::arg("scenario"), py::arg("overrides"));
   m.def("scenario_inputs", [](const io::Document& d, const std::vector<std::string>& o) {
-    return json_to_py(nlohmann::json::parse(analysis::prepare_scenario(d, o).inputs_json));
+    return json_text_to_py(analysis::prepare_scenario(d, o).inputs_json);
   }, py::arg("scenario"), py::arg("overrides"));
   m.def("load_vehicle", [](const io::Document& d, const std::vector<std::string>& o) { return json_to_py(io::to_json(load_vehicle(d, o))); },
         py::arg("vehicle"), py::arg("overrides"));

@@ -340,6 +340,29 @@ TEST(SelectedOutputs, StateColumnsAreTheFullOutputsAndTheSummaryIsUnchanged) {
   // An out-of-range column is API misuse.
   sim::Simulator sim(m, prep.options().integrator);
   EXPECT_THROW(sim.set_sampling(0.01, [](const sim::Sample&) {}, {outs.size()}), ConfigError);
+  // An observer of some columns only (run_prepared's also_columns, what Python's run(columns=...) asks
+  // for): those columns bit for bit as in the full run; state columns alone need no force evaluation,
+  // so the force columns are then not computed (NaN).
+  std::vector<std::vector<double>> all_rows;
+  analysis::run_prepared(prep, [&](const sim::Sample& s) { all_rows.emplace_back(s.y.begin(), s.y.end()); });
+  const std::size_t moment = *find_variable(outs, "right_moment_Nm");
+  for (const bool with_force : {false, true}) {
+    std::vector<std::size_t> some = {*find_variable(outs, "yaw_rate_radps")};
+    if (with_force) some.push_back(*find_variable(outs, "left_force_long_N"));
+    std::vector<std::vector<double>> some_rows;
+    const auto part = analysis::run_prepared(
+        prep, [&](const sim::Sample& s) { some_rows.emplace_back(s.y.begin(), s.y.end()); }, {}, {}, some);
+    ASSERT_EQ(all_rows.size(), some_rows.size());
+    for (std::size_t i = 0; i < all_rows.size(); ++i) {
+      for (std::size_t c : some) ASSERT_EQ(std::memcmp(&all_rows[i][c], &some_rows[i][c], sizeof(double)), 0) << outs[c].name;
+      if (!with_force) {
+        ASSERT_TRUE(std::isnan(some_rows[i][moment]));
+      }
+    }
+    EXPECT_EQ(part.result.final_state, with_all.result.final_state);
+  }
+  const std::vector<std::size_t> beyond = {outs.size()};
+  EXPECT_THROW(analysis::run_prepared(prep, [](const sim::Sample&) {}, {}, {}, beyond), ConfigError);
 }
 
 TEST(EventFunctions, ReusingTheLastDerivativeEvaluationChangesNothing) {

@@ -75,7 +75,7 @@ def run_batch(scenarios, overrides_list=None, *, threads=None, output_interval_s
             see ``run``).
         threads: worker threads (default None: all cores). The results do not depend on it.
         output_interval_s, columns, base_dir: as for ``run``; ``columns`` keeps memory small for large
-            batches (e.g. ``columns=["yaw_rate_radps"]``).
+            batches and computes only what is kept (e.g. ``columns=["yaw_rate_radps"]``).
 
     Returns:
         list of result dicts as returned by ``run``.
@@ -83,7 +83,8 @@ def run_batch(scenarios, overrides_list=None, *, threads=None, output_interval_s
     Raises:
         ConfigError: the first bad scenario (lowest index); no results are returned then.
 
-    The GIL is released for the whole batch; each case is prepared and run on a worker thread.
+    The GIL is released for the whole batch; each case is prepared and run on a worker thread, with each
+    file parsed once per thread and stationary calibrations shared among the cases that have the same.
     """
     scenarios = list(scenarios)
     docs = [_inputs.document(s, "scenarios[%d]" % i, label="scenarios[%d]" % i, base_dir=base_dir)

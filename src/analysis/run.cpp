@@ -66,15 +66,30 @@ std::vector<SummaryValue> SummaryAccumulator::values() const {
 }
 
 RunOutcome run_prepared(const PreparedScenario& prep, const sim::SampleObserver& also,
-                        const sim::ProgressObserver& progress, const sim::Snapshots& snapshots) {
+                        const sim::ProgressObserver& progress, const sim::Snapshots& snapshots,
+                        std::span<const std::size_t> also_columns) {
   const sim::Model& model = *prep.model;
   const auto& outputs = model.output_variables();
   SummaryAccumulator stats(prep.summary, outputs);
   std::string infinite;  // the first output that became infinite
-  // Without `also` only the summary's outputs are computed (the others are NaN); those are checked.
-  const std::vector<std::size_t> read = also ? std::vector<std::size_t>{} : stats.columns();
+  // Only the outputs someone reads are computed (the others are NaN), and those are checked: the
+  // summary's, and `also`'s (all of them unless also_columns names some).
+  const bool all = also && also_columns.empty();
+  std::vector<std::size_t> read;
+  if (!all) {
+    read = stats.columns();
+    if (also) {
+      for (const std::size_t k : also_columns) {
+        if (k >= outputs.size())
+          throw ConfigError({}, "columns", fmt::format("output column {} of a model with {} outputs", k, outputs.size()));
+        read.push_back(k);
+      }
+      std::sort(read.begin(), read.end());
+      read.erase(std::unique(read.begin(), read.end()), read.end());
+    }
+  }
   std::vector<std::size_t> checked = read;
-  if (also) {
+  if (all) {
     checked.resize(outputs.size());
     std::iota(checked.begin(), checked.end(), std::size_t{0});
   }
@@ -82,7 +97,7 @@ RunOutcome run_prepared(const PreparedScenario& prep, const sim::SampleObserver&
   // false): one vectorisable pass; only an infinite one is then looked for.
   auto largest = [&](std::span<const double> y) {
     double m = 0.0;
-    if (also) {
+    if (all) {
       for (const double v : y) m = m < std::abs(v) ? std::abs(v) : m;
     } else {
       for (const std::size_t k : checked) m = m < std::abs(y[k]) ? std::abs(y[k]) : m;

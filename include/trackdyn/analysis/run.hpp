@@ -49,9 +49,12 @@ struct RunOutcome {
 };
 
 // Simulates `prep` (which must not be `impossible`) sampling on its output grid; every sample goes to
-// the summary and then to `also` (e.g. a CSV writer); `snapshots` as for sim::simulate. Throws
-// ConfigError if the run's work budget is exceeded before starting (sim::check_budget).
+// the summary and then to `also` (e.g. a CSV writer); `snapshots` as for sim::simulate. `also` sees
+// every output, or only those of `also_columns` (indices into the model's outputs; the others are NaN,
+// and are not computed when the model can skip them). Throws ConfigError if the run's work budget is
+// exceeded before starting (sim::check_budget), or for a column index out of range.
 RunOutcome run_prepared(const PreparedScenario& prep, const sim::SampleObserver& also = {},
-                        const sim::ProgressObserver& progress = {}, const sim::Snapshots& snapshots = {});
+                        const sim::ProgressObserver& progress = {}, const sim::Snapshots& snapshots = {},
+                        std::span<const std::size_t> also_columns = {});
 
 }  // namespace trackdyn::analysis
