@@ -226,7 +226,11 @@ void OutputCsv::add_row(double t, std::span<const double> y) {
     memo_.resize(y.size());
     memo_valid_ = false;
   }
-  char* p = format_fixed6(t, reserve(kRoom * (y.size() + 1)));
+  // Offsets are kept in 32 bits: a table never cleared past 4 GB stops copying (and stays correct).
+  const std::size_t room = kRoom * (y.size() + 1);
+  const bool memo_fits = size_ + room < (std::size_t{1} << 32) - (std::size_t{1} << 20);
+  memo_valid_ = memo_valid_ && memo_fits;
+  char* p = format_fixed6(t, reserve(room));
   std::size_t k = 0;
   for (const std::size_t mode_column : mode_columns_) {
     for (const std::size_t end = std::min(mode_column, y.size()); k < end; ++k) p = put_cell(k, y[k], p);
@@ -241,7 +245,7 @@ void OutputCsv::add_row(double t, std::span<const double> y) {
   for (; k < y.size(); ++k) p = put_cell(k, y[k], p);
   *p++ = '\n';
   size_ = static_cast<std::size_t>(p - buf_.get());
-  memo_valid_ = true;
+  memo_valid_ = memo_fits;
 }
 
 }  // namespace trackdyn::io
