@@ -3,6 +3,7 @@
 
 #include <fstream>
 
+#include "trackdyn/analysis/sweep.hpp"
 #include "trackdyn/core/terrain.hpp"
 #include "trackdyn/driveline/schedule.hpp"
 #include "trackdyn/core/vehicle.hpp"
@@ -242,4 +243,37 @@ TEST(KeyWriter, EqualValuesEqualKeysAndEveryFieldCounts) {
   const auto b = dynamics::prepare_run(TRACKDYN_EXAMPLES_DIR "/scenarios/brake_turn_kb1.3.yaml", {"drive.cletrac.planetary_ratio=0.25"});
   EXPECT_NE(key(a.scenario), key(b.scenario));
   EXPECT_EQ(key(a.scenario), key(dynamics::prepare_run(TRACKDYN_EXAMPLES_DIR "/scenarios/brake_turn_kb1.3.yaml").scenario));
+}
+
+// --set paths through lists and nested groups (the Setter compares paths without forming them).
+TEST(Config, SetReachesListItemsAndNestedGroupsOnly) {
+  analysis::Study s;
+  s.scenario_file = "scenario.yaml";
+  s.parameters.resize(2);
+  s.parameters[0].path = "drive.cletrac.brake_factor";
+  s.parameters[0].from = 1.2;
+  s.parameters[0].to = 1.6;
+  s.parameters[0].count = 3;
+  s.parameters[1].path = "initial.speed_mps";
+  s.parameters[1].values = {"3", "4"};
+  schema::validate(s);
+  schema::set_field(s, "parameters[0].count", "5");
+  EXPECT_EQ(s.parameters[0].count, 5);
+  EXPECT_EQ(s.parameters[1].count, 0);
+  schema::set_field(s, "parameters[0].from", "1.3");
+  EXPECT_EQ(s.parameters[0].from.value_or(0.0), 1.3);
+  EXPECT_FALSE(s.parameters[1].from.has_value());
+  for (const char* bad : {"parameters[2].count", "parameters.count", "parameters[1]count", "count", "parameters[1].coun"})
+    EXPECT_THROW(schema::set_field(s, bad, "3"), ConfigError) << bad;
+  Vehicle v = load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/gerbert_olsson_1982.yaml");
+  schema::set_field(v, "cog.height_m", "0.7");
+  EXPECT_EQ(v.cog.height_m, 0.7);
+  EXPECT_THROW(schema::set_field(v, "cog.height", "0.7"), ConfigError);
+  EXPECT_THROW(schema::set_field(v, "co.height_m", "0.7"), ConfigError);
+  try {
+    schema::set_field(v, "cog.heigth_m", "0.7");
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {  // the message lists the known paths
+    EXPECT_NE(std::string(e.what()).find("cog.height_m"), std::string::npos) << e.what();
+  }
 }
