@@ -41,5 +41,7 @@ if(TRACKDYN_HAVE_PYTHON)
   # `pip install --no-build-isolation .` into a temporary venv (--system-site-packages), then import it.
   add_test(NAME python.pip_install COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_test.sh
     ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${TRACKDYN_PYTHON} ${PROJECT_VERSION})
-  set_tests_properties(python.pip_install PROPERTIES TIMEOUT 900 LABELS "python;slow")
+  # Alone: its CMake step relinks the module and the CLI in this build folder when they are out of date
+  # (e.g. after a commit, which changes the embedded git commit), under the tests that run them.
+  set_tests_properties(python.pip_install PROPERTIES TIMEOUT 900 LABELS "python;slow" RUN_SERIAL TRUE)
 endif()
