@@ -290,7 +290,8 @@ def test_long_calls_release_the_gil(brake_turn):
 
     def work():
         window["start"] = time.perf_counter()
-        trackdyn.run_batch([brake_turn] * 40, threads=1, columns=["yaw_rate_radps"])
+        # Long enough to tell (a few tenths of a second): with the forces, every sample needs them.
+        trackdyn.run_batch([brake_turn] * 300, threads=1, columns=["yaw_rate_radps", "left_force_long_N"])
         window["end"] = time.perf_counter()
 
     ticks = []
