@@ -155,7 +155,7 @@ int run_sweep_command(const SweepOptions& o) {
         const auto k = static_cast<std::size_t>(c);
         std::vector<std::size_t> mine(chunk_start[k + 1] - chunk_start[k]);
         for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = chunk_start[k] + i;
-        before = world.size() > 1 ? chunk_start[k] : 0;
+        before = chunk_start[k];
         auto part = analysis::run_cases(p, mine, threads, tty ? analysis::SweepProgressObserver(on_progress)
                                                               : analysis::SweepProgressObserver());
         results.insert(results.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));

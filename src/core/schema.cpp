@@ -107,20 +107,9 @@ void Validator::field(std::string_view name, std::vector<double>& v, const Spec&
 }
 
 // ---- Setter ----
-namespace {
-// Whether `target` is the path of `name` under `prefix` (joined as PathStack joins: a dot, none before
-// a list item "[i]"), without forming the string.
-bool joins_to(const std::string& prefix, std::string_view name, std::string_view target) {
-  if (prefix.empty()) return target == name;
-  const std::size_t dot = name.starts_with('[') ? 0 : 1;
-  return target.size() == prefix.size() + dot + name.size() && target.starts_with(prefix) &&
-         (dot == 0 || target[prefix.size()] == '.') && target.substr(prefix.size() + dot) == name;
-}
-}  // namespace
-
 bool Setter::matches(std::string_view name) {
   if (collect_) known_paths.push_back(path_.at(name));
-  return joins_to(path_.current(), name, target_);
+  return path_.names(name, target_);
 }
 void Setter::field(std::string_view name, double& v, const Spec&) {
   if (matches(name)) v = parse_double(target_, value_), applied_ = true;
@@ -182,7 +171,7 @@ bool Setter::has_group(std::string_view name, bool present) const {
   const std::string& at = path_.current();
   const std::string_view t = target_;
   const std::size_t n = at.empty() ? name.size() : at.size() + (name.starts_with('[') ? 0 : 1) + name.size();
-  return t.size() > n && t[n] == '.' && joins_to(at, name, t.substr(0, n));
+  return t.size() > n && t[n] == '.' && path_.names(name, t.substr(0, n));
 }
 
 // ---- Describer ----

@@ -44,7 +44,7 @@ struct LastForces {
   }
 };
 
-double side_slip(const HullState& h) { return std::atan2(h.v_mps, std::abs(h.u_mps)); }
+double side_slip_rad(double u, double v) { return std::atan2(v, std::abs(u)); }
 
 // The CoG side-slip angle atan(v / |u|) in degrees of the last (u, v) it was formed for: the monitor
 // and the outputs at a sample ask for it at the same state (a bitwise match only).
@@ -54,7 +54,7 @@ struct SideSlipMemo {
     if (std::memcmp(&u, &u_now, sizeof u) != 0 || std::memcmp(&v, &v_now, sizeof v) != 0) {
       u = u_now;
       v = v_now;
-      deg = std::atan2(v_now, std::abs(u_now)) * kRadToDeg;
+      deg = side_slip_rad(u_now, v_now) * kRadToDeg;
     }
     return deg;
   }
@@ -359,7 +359,7 @@ PlanarSnapshot PlanarModel::snapshot(double t, std::span<const double> x, int mo
   std::vector<double> dx(states_.size());
   s.eval = evaluate(t, x, mode, inputs, dx, s.wheels_left.data(), s.wheels_right.data());
   s.drive = drive_->outputs(t, driveline::StateRef(drive_state(x), mode, inputs), drive_forces(s.eval));
-  s.side_slip_rad = side_slip(s.hull);
+  s.side_slip_rad = side_slip_rad(s.hull.u_mps, s.hull.v_mps);
   return s;
 }
 

@@ -165,6 +165,13 @@ class PathStack {
     return path_.empty() ? std::string(name) : path_ + (name.starts_with('[') ? "" : ".") + std::string(name);
   }
   const std::string& current() const { return path_; }
+  // Whether `target` is at(name), compared without forming that string.
+  bool names(std::string_view name, std::string_view target) const {
+    if (path_.empty()) return target == name;
+    const std::size_t dot = name.starts_with('[') ? 0 : 1;
+    return target.size() == path_.size() + dot + name.size() && target.starts_with(path_) &&
+           (dot == 0 || target[path_.size()] == '.') && target.substr(path_.size() + dot) == name;
+  }
 
  private:
   std::string path_;
@@ -457,15 +464,10 @@ class KeyWriter : public ArchiveBase<KeyWriter> {
     key += v;
     return true;
   }
-  // Whether `name` at the current path is in the skip list (compared without forming the path).
+  // Whether `name` at the current path is in the skip list.
   bool skipped(std::string_view name) const {
-    const std::string& at = path_.current();
-    for (const auto& s : skip_) {
-      if (at.empty() ? s == name
-                     : s.size() == at.size() + 1 + name.size() && s.starts_with(at) && s[at.size()] == '.' &&
-                           std::string_view(s).substr(at.size() + 1) == name)
-        return true;
-    }
+    for (const auto& s : skip_)
+      if (path_.names(name, s)) return true;
     return false;
   }
   bool keep(std::string_view name) const { return skipping_ == 0 && !skipped(name); }
