@@ -194,19 +194,19 @@ py::list run_batch(const std::vector<io::Document>& scenarios, const std::vector
                    unsigned threads) {
   if (!overrides.empty() && overrides.size() != scenarios.size())
     throw ConfigError({}, "overrides", "expected one override list per scenario");
-  std::vector<RunRecord> records(scenarios.size());
+  // Each worker turns its finished case into Python objects itself, holding the GIL only for that:
+  // the conversion of one case overlaps the simulation of the others instead of running serially
+  // after them all (and a case's arrays are freed as soon as they are converted).
+  py::list out(scenarios.size());
   {
     py::gil_scoped_release release;
     const io::CacheScope cache;  // each file parsed once per thread, shared calibrations (as in a sweep)
     analysis::parallel_for(scenarios.size(), threads, [&](std::size_t i) {
       const RunRequest rq{scenarios[i], overrides.empty() ? std::vector<std::string>{} : overrides[i]};
-      records[i] = run_one(rq, output_interval_s, columns);
+      RunRecord r = run_one(rq, output_interval_s, columns);
+      const py::gil_scoped_acquire gil;
+      out[i] = record_to_py(r);
     });
-  }
-  py::list out;
-  for (auto& r : records) {
-    out.append(record_to_py(r));
-    r = RunRecord{};
   }
   return out;
 }
