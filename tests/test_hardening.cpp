@@ -156,6 +156,53 @@ TEST(Hardening, ImplausibleValuesWarnWithFileFieldValueAndRange) {
   EXPECT_NE(e.problem().find("--strict"), std::string::npos);
 }
 
+TEST(Hardening, ImplausibleOverridesWarnAsFileValuesDoOncePerBatch) {
+  PolicyGuard guard;
+  std::vector<schema::Warning> seen;
+  io::load_policy().on_warning = [&](const schema::Warning& w) { seen.push_back(w); };
+  const auto load = [](const std::string& value, std::vector<schema::Warning>* w = nullptr) {
+    auto reader = io::YamlReader::from_string(slurp(kCvrt), "cvrt.yaml");
+    return io::load_yaml<Vehicle>(reader, {"track.gauge_m=" + value}, w);
+  };
+  std::vector<schema::Warning> collected;
+  EXPECT_EQ(load("1716", &collected).track.gauge_m, 1716.0);  // valid (> 0): it loads, with a warning
+  ASSERT_EQ(collected.size(), 1u);
+  EXPECT_EQ(collected.front().file, "cvrt.yaml (--set)");
+  EXPECT_EQ(collected.front().field, "track.gauge_m");
+  EXPECT_NE(collected.front().message.find("1716 m"), std::string::npos) << collected.front().text();
+  EXPECT_NE(collected.front().message.find("[0.3, 6] m"), std::string::npos) << collected.front().text();
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen.front().text(), collected.front().text());
+  (void)load("1.7");  // plausible: nothing
+  EXPECT_EQ(seen.size(), 1u);
+  (void)load("1716");  // no batch running: every run is told
+  EXPECT_EQ(seen.size(), 2u);
+  {
+    const io::CacheScope batch;  // a sweep's cases: told once per file and field
+    (void)load("1716");
+    (void)load("2000");
+    EXPECT_EQ(seen.size(), 3u);
+  }
+  // An integer field is checked too.
+  {
+    auto reader = io::YamlReader::from_string(slurp(kCvrt), "cvrt.yaml");
+    collected.clear();
+    EXPECT_EQ(io::load_yaml<Vehicle>(reader, {"track.road_wheels.count=20"}, &collected).track.road_wheels.count, 20);
+    ASSERT_EQ(collected.size(), 1u);
+    EXPECT_EQ(collected.front().field, "track.road_wheels.count");
+  }
+  // --strict: the same override is an error naming the file and field.
+  io::load_policy().strict = true;
+  try {
+    (void)load("1716");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "cvrt.yaml (--set)");
+    EXPECT_EQ(e.field(), "track.gauge_m");
+    EXPECT_NE(e.problem().find("--strict"), std::string::npos);
+  }
+}
+
 TEST(Hardening, BundledExamplesLoadWithoutWarnings) {
   for (const auto& entry : fs::recursive_directory_iterator(TRACKDYN_EXAMPLES_DIR)) {
     if (entry.path().extension() != ".yaml") continue;

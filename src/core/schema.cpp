@@ -111,11 +111,17 @@ bool Setter::matches(std::string_view name) {
   if (collect_) known_paths.push_back(path_.at(name));
   return path_.names(name, target_);
 }
-void Setter::field(std::string_view name, double& v, const Spec&) {
-  if (matches(name)) v = parse_double(target_, value_), applied_ = true;
+void Setter::field(std::string_view name, double& v, const Spec& spec) {
+  if (!matches(name)) return;
+  v = parse_double(target_, value_);
+  applied_ = true;
+  plausibility_ = plausibility_violation(v, spec);
 }
-void Setter::field(std::string_view name, int& v, const Spec&) {
-  if (matches(name)) v = parse_int(target_, value_), applied_ = true;
+void Setter::field(std::string_view name, int& v, const Spec& spec) {
+  if (!matches(name)) return;
+  v = parse_int(target_, value_);
+  applied_ = true;
+  plausibility_ = plausibility_violation(v, spec);
 }
 void Setter::field(std::string_view name, bool& v, const Spec&) {
   if (matches(name)) v = parse_bool(target_, value_), applied_ = true;
@@ -123,7 +129,7 @@ void Setter::field(std::string_view name, bool& v, const Spec&) {
 void Setter::field(std::string_view name, std::string& v, const Spec&) {
   if (matches(name)) v = value_, applied_ = true;
 }
-void Setter::field(std::string_view name, std::vector<double>& v, const Spec&) {
+void Setter::field(std::string_view name, std::vector<double>& v, const Spec& spec) {
   if (!matches(name)) return;
   // Accepts "[a, b, c]" or "a,b,c".
   std::string s = value_;
@@ -136,6 +142,8 @@ void Setter::field(std::string_view name, std::vector<double>& v, const Spec&) {
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
+  for (double x : out)
+    if (plausibility_ = plausibility_violation(x, spec); !plausibility_.empty()) break;
   v = std::move(out);
   applied_ = true;
 }

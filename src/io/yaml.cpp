@@ -504,4 +504,17 @@ bool YamlReader::has_group(std::string_view name, bool) const {
   return present;
 }
 
+void report_override_warning(const std::string& label, const std::string& path, const std::string& why,
+                             std::vector<schema::Warning>* warnings) {
+  const std::string file = label + " (--set)";
+  if (load_policy().strict) throw ConfigError(file, path, why + ", an error with --strict");
+  schema::Warning w{file, path, why};
+  if (load_policy().on_warning)
+    cached<bool>("override warning\n" + file + "\n" + path, [&] {
+      load_policy().on_warning(w);
+      return true;
+    });
+  if (warnings) warnings->push_back(std::move(w));
+}
+
 }  // namespace trackdyn::io

@@ -387,12 +387,15 @@ class Setter : public ArchiveBase<Setter> {
   bool has_group(std::string_view name, bool present) const;
   const PathStack& path() const { return path_; }
   bool applied() const { return applied_; }
+  // Why the value set lies outside its field's plausible range (empty when it does not): the same
+  // warning a file's value gets.
+  const std::string& plausibility() const { return plausibility_; }
   std::vector<std::string> known_paths;  // collected for the "unknown key" message
 
  private:
   bool matches(std::string_view name);
   PathStack path_;
-  std::string target_, value_;
+  std::string target_, value_, plausibility_;
   bool collect_ = false;
   bool applied_ = false;
 };
@@ -532,9 +535,10 @@ void validate(const T& value) {
 // must tell an unknown path from a bad value, e.g. a sweep, test for it).
 inline constexpr std::string_view kNoSuchParameter = "no such parameter";
 
-// Applies `path=value`; throws ConfigError naming the path if unknown or invalid.
+// Applies `path=value`; throws ConfigError naming the path if unknown or invalid. Returns why the value
+// is implausible (outside the field's plausible range), empty if it is not.
 template <class T>
-void set_field(T& value, const std::string& path, const std::string& text) {
+std::string set_field(T& value, const std::string& path, const std::string& text) {
   Setter s(path, text);
   value.visit(s);
   if (!s.applied()) {
@@ -549,6 +553,7 @@ void set_field(T& value, const std::string& path, const std::string& text) {
     throw ConfigError({}, path, std::string(kNoSuchParameter) + " (known: " + known + ")");
   }
   validate(value);
+  return s.plausibility();
 }
 
 template <class T>

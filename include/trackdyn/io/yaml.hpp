@@ -118,6 +118,12 @@ class YamlReader : public schema::ArchiveBase<YamlReader> {
   std::unique_ptr<Impl> impl_;
 };
 
+// An override's value outside its field's plausible range, as a file's value: an error under
+// LoadPolicy::strict, else passed to LoadPolicy::on_warning (once per file and field while an
+// io::CacheScope is alive: a sweep's cases do not repeat it) and appended to `warnings` if given.
+void report_override_warning(const std::string& label, const std::string& path, const std::string& why,
+                             std::vector<schema::Warning>* warnings);
+
 // Reads a struct from `reader`, applies `key=value` overrides, validates. Throws ConfigError.
 // While an io::CacheScope is alive, a file's root is read into T once (many cases of a sweep differ in
 // their overrides only, which apply to the struct afterwards).
@@ -134,11 +140,13 @@ T load_yaml(YamlReader& reader, const std::vector<std::string>& overrides = {},
   for (const auto& kv : overrides) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) throw ConfigError("--set", kv, "expected key=value");
+    std::string implausible;
     try {
-      schema::set_field(value, kv.substr(0, eq), kv.substr(eq + 1));
+      implausible = schema::set_field(value, kv.substr(0, eq), kv.substr(eq + 1));
     } catch (const ConfigError& e) {
       throw e.with_file(reader.label() + " (--set)");
     }
+    if (!implausible.empty()) report_override_warning(reader.label(), kv.substr(0, eq), implausible, warnings);
   }
   return value;
 }
