@@ -34,6 +34,7 @@ struct RunOptions {
   std::string scenario, out_dir;
   std::vector<std::string> sets;
   std::string cell_maps;  // --cell-maps T1,T2,...
+  std::vector<std::string> columns;  // --columns: the outputs timeseries.csv holds (empty: all)
   bool plot = false, quiet = false;
   double max_csv_bytes = 2e9;  // refused before starting above this estimate
 };
@@ -145,11 +146,34 @@ nlohmann::json summary_json(const std::vector<analysis::SummaryValue>& values) {
   return j;
 }
 
+// --columns NAME,...: indices of the declared outputs, in the order given (t_s, always first, may be
+// named); empty for all of them.
+std::vector<std::size_t> chosen_columns(const std::vector<std::string>& names, const sim::Model& model,
+                                        const std::string& scenario) {
+  std::vector<std::size_t> kept;
+  const auto& outs = model.output_variables();
+  for (const auto& name : names) {
+    if (name == "t_s") continue;
+    const auto k = find_variable(outs, name);
+    if (!k)
+      throw UsageError(fmt::format("option --columns: {} has no output column '{}' (`trackdyn columns {}` lists them)",
+                                   scenario, name, scenario));
+    if (std::find(kept.begin(), kept.end(), *k) != kept.end())
+      throw UsageError(fmt::format("option --columns: '{}' is named twice", name));
+    kept.push_back(*k);
+  }
+  if (!names.empty() && kept.empty()) throw UsageError("option --columns: name at least one output besides t_s");
+  return kept;
+}
+
 int run_scenario(const RunOptions& o) {
   const auto prep = analysis::prepare_scenario(o.scenario, o.sets);  // all validation before any output
   const sim::Model& model = *prep.model;
-  const auto& outputs = model.output_variables();
-  io::OutputCsv table(model);  // header and rows (text in memory, streamed to the file in chunks)
+  const std::vector<std::size_t> kept = chosen_columns(o.columns, model, o.scenario);
+  VariableList outputs;  // the CSV's columns after t_s
+  for (std::size_t j = 0; j < (kept.empty() ? model.output_variables().size() : kept.size()); ++j)
+    outputs.push_back(model.output_variables()[kept.empty() ? j : kept[j]]);
+  io::OutputCsv table(model, kept);  // header and rows (text in memory, streamed to the file in chunks)
   if (!prep.impossible.empty()) {
     // A physical status, not bad input (e.g. no stationary circle for the calibration): the summary says
     // why, and nothing is simulated.
@@ -194,6 +218,8 @@ int run_scenario(const RunOptions& o) {
     csv->write(table.header());
   } else if (o.plot) {
     throw UsageError("--plot needs --out DIR");
+  } else if (!o.columns.empty()) {
+    throw UsageError("--columns needs --out DIR");
   }
   const bool tty = !o.quiet && isatty(STDERR_FILENO);
   long rows = 0;
@@ -208,9 +234,10 @@ int run_scenario(const RunOptions& o) {
   };
   auto on_progress = [&](double f) { fmt::print(stderr, "\r  simulating {:5.1f} %", 100.0 * f); };
   const double c0 = cpu_seconds();
+  // With --columns only those outputs (and the summary's) are computed at a sample.
   const auto outcome = analysis::run_prepared(prep, csv ? sim::SampleObserver(on_sample) : sim::SampleObserver(),
                                               tty ? sim::ProgressObserver(on_progress) : sim::ProgressObserver(),
-                                              maps.snapshots());
+                                              maps.snapshots(), kept);
   const auto& res = outcome.result;
   const double cpu = cpu_seconds() - c0;
   if (tty) fmt::print(stderr, "\r                          \r");
@@ -289,12 +316,17 @@ int run_scenario(const RunOptions& o) {
 // Several scenarios: each into OUT/<file stem>/, then comparison plots in OUT. Every scenario is
 // validated before the first one runs, so bad input still writes nothing.
 int run_scenarios(const RunOptions& o) {
+  if (o.plot && !o.columns.empty()) throw UsageError("--plot draws from every column: leave out --columns");
   if (o.scenarios.size() == 1) {
     RunOptions one = o;
     one.scenario = o.scenarios.front();
     return run_scenario(one);
   }
-  for (const auto& f : o.scenarios) CellMaps::plan(o.cell_maps, analysis::prepare_scenario(f, o.sets), !o.out_dir.empty());
+  for (const auto& f : o.scenarios) {  // every scenario's options are checked before any runs
+    const auto prep = analysis::prepare_scenario(f, o.sets);
+    CellMaps::plan(o.cell_maps, prep, !o.out_dir.empty());
+    if (prep.impossible.empty()) (void)chosen_columns(o.columns, *prep.model, f);
+  }
   int worst = kOk;
   std::vector<std::string> dirs;
   const auto names = unique_output_names(o.scenarios);  // two x.yaml in different folders never share one
@@ -357,6 +389,10 @@ void add_run_commands(CLI::App& app, int& exit_code) {
   cmd->add_option("--cell-maps", o->cell_maps,
                   "shear_cells contact: write the shear displacement and stress of every contact cell at these times "
                   "(s; list or FROM:TO:STEP) to cells_t<T>.csv (needs --out)");
+  cmd->add_option("--columns", o->columns,
+                  "write only these output columns to timeseries.csv, in this order after t_s (names as `trackdyn "
+                  "columns` lists them; comma-separated or repeated); only they are computed at each sample (needs --out)")
+      ->delimiter(',');
   cmd->add_flag("--quiet,-q", o->quiet, "no report on stdout, no progress");
   cmd->add_option("--max-csv-bytes", o->max_csv_bytes,
                   "refuse a run whose CSV would be larger than this (estimated before starting; default 2e9)")

@@ -73,6 +73,21 @@ check "run reports lock" contains "$out" "brake locked"
 check "timeseries written" test -s "$work/bt/timeseries.csv"
 check "summary written" contains "$(cat "$work/bt/summary.json")" '"what": "brake locked"'
 check "1001 rows + the lock event" test "$(($(wc -l <"$work/bt/timeseries.csv") - 1))" -eq 1002
+# --columns: those columns only, in the order given, each cell as in the full table.
+check "run with columns" run 0 run "$scen/brake_turn_kb1.3.yaml" --out "$work/btc" -q \
+  --columns side_slip_deg,drive_mode --columns left_force_long_N
+check "columns header" test "$(head -1 "$work/btc/timeseries.csv")" = "t_s,side_slip_deg,drive_mode,left_force_long_N"
+full_cols() {  # the named columns of the full table, by header name
+  awk -F, -v want="t_s,side_slip_deg,drive_mode,left_force_long_N" 'NR == 1 { n = split(want, w, ","); for (i = 1; i <= NF; i++) c[$i] = i }
+    { line = ""; for (j = 1; j <= n; j++) line = line (j > 1 ? "," : "") (NR == 1 ? w[j] : $(c[w[j]])); print line }' "$1"
+}
+check "columns as in the full table" test "$(full_cols "$work/bt/timeseries.csv")" = "$(cat "$work/btc/timeseries.csv")"
+check "columns in summary" test "$(/usr/bin/python3 -c 'import json, sys; print(",".join(c["name"] for c in json.load(open(sys.argv[1]))["columns"]))' "$work/btc/summary.json")" = "t_s,side_slip_deg,drive_mode,left_force_long_N"
+check "unknown column" run 2 run "$scen/brake_turn_kb1.3.yaml" --out "$work/btc_bad" --columns nope
+check "unknown column named" contains "$err" "no output column 'nope'"
+check "unknown column writes nothing" empty_dir "$work/btc_bad"
+check "columns need --out" run 2 run "$scen/brake_turn_kb1.3.yaml" --columns yaw_rate_radps
+check "columns refuse --plot" run 2 run "$scen/brake_turn_kb1.3.yaml" --out "$work/btc_plot" --plot --columns yaw_rate_radps
 # Provenance and the self-contained echo: re-running the echoed scenario from the output folder alone
 # (copied elsewhere) repeats the time series byte for byte.
 check "version" run 0 --version

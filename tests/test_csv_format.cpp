@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "trackdyn/core/error.hpp"
 #include "trackdyn/io/csv_format.hpp"
 
 using namespace trackdyn;
@@ -274,4 +275,15 @@ TEST(CsvFormat, OutputTableWithTheModeNameLast) {
   }
   all += csv.text();
   EXPECT_EQ(all, expected);
+}
+
+TEST(CsvFormat, OutputTableOfChosenColumns) {
+  TableModel m;  // outputs x_m, f_N, mode, e_J
+  io::OutputCsv csv(m, std::vector<std::size_t>{3, 2, 0});
+  EXPECT_EQ(csv.header(), "t_s,e_J,mode,x_m\n");
+  csv.add_row(0.0, std::vector<double>{1.5, -10377.32, 1.0, 2.0});
+  csv.add_row(0.5, std::vector<double>{1.5, 3.0, 0.0, 2.0});  // repeated values are copied, as in a full table
+  EXPECT_EQ(csv.text(), "0.000000,2,a mode name far longer than the room the writer keeps for one number,1.5\n"
+                        "0.500000,2,a,1.5\n");
+  EXPECT_THROW((io::OutputCsv{m, std::vector<std::size_t>{4}}), trackdyn::ConfigError);
 }

@@ -7,6 +7,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
+
+#include "trackdyn/core/error.hpp"
 
 namespace trackdyn::io {
 
@@ -178,16 +181,28 @@ namespace {
 constexpr std::size_t kRoom = 33;  // a comma and a number
 }
 
-OutputCsv::OutputCsv(const sim::Model& model, std::size_t chunk_bytes) : model_(model), chunk_(chunk_bytes) {
+OutputCsv::OutputCsv(const sim::Model& model, std::size_t chunk_bytes) : OutputCsv(model, {}, chunk_bytes) {}
+
+OutputCsv::OutputCsv(const sim::Model& model, std::vector<std::size_t> columns, std::size_t chunk_bytes)
+    : model_(model), columns_(std::move(columns)), chunk_(chunk_bytes) {
   const auto& outs = model.output_variables();
-  for (std::size_t k = 0; k < outs.size(); ++k)
-    if (outs[k].unit == "mode") mode_columns_.push_back(k);
-  reserve(chunk_ + 2 * kRoom * (outs.size() + 1));  // a full chunk and a row: grows only for long mode names
+  const std::size_t n = columns_.empty() ? outs.size() : columns_.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t k = columns_.empty() ? j : columns_[j];
+    if (k >= outs.size()) throw ConfigError({}, "columns", "no output " + std::to_string(k) + " in this model");
+    if (outs[k].unit == "mode") mode_columns_.push_back(j);
+  }
+  picked_.resize(columns_.size());
+  reserve(chunk_ + 2 * kRoom * (n + 1));  // a full chunk and a row: grows only for long mode names
 }
 
 std::string OutputCsv::header() const {
   std::string h = "t_s";
-  for (const auto& v : model_.output_variables()) h += "," + v.name;
+  const auto& outs = model_.output_variables();
+  if (columns_.empty())
+    for (const auto& v : outs) h += "," + v.name;
+  else
+    for (const std::size_t k : columns_) h += "," + outs[k].name;
   return h + "\n";
 }
 
@@ -222,6 +237,10 @@ inline char* OutputCsv::put_cell(std::size_t k, double v, char* p) {
 }
 
 void OutputCsv::add_row(double t, std::span<const double> y) {
+  if (!columns_.empty()) {
+    for (std::size_t j = 0; j < columns_.size(); ++j) picked_[j] = y[columns_[j]];
+    y = picked_;
+  }
   if (memo_.size() < y.size()) {
     memo_.resize(y.size());
     memo_valid_ = false;

@@ -39,8 +39,10 @@ char* format_fixed6(double v, char* out);
 class OutputCsv {
  public:
   explicit OutputCsv(const sim::Model& model, std::size_t chunk_bytes = 1 << 14);
+  // Only the outputs `columns` (indices into model.output_variables(), in that order) after t_s.
+  OutputCsv(const sim::Model& model, std::vector<std::size_t> columns, std::size_t chunk_bytes = 1 << 14);
   std::string header() const;
-  // Appends one row; y.size() == model.output_variables().size().
+  // Appends one row; y.size() == model.output_variables().size() (with columns: only those are read).
   void add_row(double t, std::span<const double> y);
   std::string_view text() const { return {buf_.get(), size_}; }
   std::size_t size() const { return size_; }
@@ -61,7 +63,9 @@ class OutputCsv {
   std::vector<Memo> memo_;
   bool memo_valid_ = false;
   const sim::Model& model_;
-  std::vector<std::size_t> mode_columns_;  // indices of outputs with unit "mode"
+  std::vector<std::size_t> columns_;       // the outputs written (empty: all)
+  std::vector<double> picked_;             // a row's values of columns_
+  std::vector<std::size_t> mode_columns_;  // positions in the row of outputs with unit "mode"
   std::unique_ptr<char[]> buf_;
   std::size_t chunk_, size_ = 0, capacity_ = 0;
 };
