@@ -106,6 +106,74 @@ TEST(StepApi, SnapshotsLeaveTheRunUnchanged) {
   EXPECT_THROW(sim::simulate(*prep.model, opt, {}, {}, nullptr, {{opt.duration_s + 1.0}, {}}), ConfigError);
 }
 
+TEST(StepApi, UnevenStepsGiveTheSameSamplesAndVerdict) {
+  // A spin-out driven from outside in uneven steps (13.7 ms, never on the 10 ms grid): the grid samples
+  // are bit-identical to simulate()'s, and so is the verdict, although most steps end inside an
+  // integration step (its after-step hook and monitor wait until that step's samples are out).
+  const auto prep = analysis::prepare_scenario(kScenarios + "speed_study_7mps.yaml");
+  const auto opt = prep.options();
+  using Rows = std::vector<std::pair<double, std::vector<double>>>;
+  Rows whole, pieces;
+  const auto keep = [](Rows& r) { return [&r](const sim::Sample& s) { r.emplace_back(s.t, std::vector<double>(s.x.begin(), s.x.end())); }; };
+  const auto ref = sim::simulate(*prep.model, opt, keep(whole));
+  ASSERT_EQ(ref.status, sim::Status::Unstable);
+  sim::Simulator s(*prep.model, opt.integrator);
+  s.set_sampling(opt.output_interval_s, keep(pieces));
+  s.initialize();
+  for (int k = 1; 0.0137 * k < opt.duration_s; ++k) ASSERT_TRUE(s.advance_to(0.0137 * k));
+  ASSERT_TRUE(s.advance_to(opt.duration_s));  // without a horizon set, the end's grid sample comes with it
+  EXPECT_EQ(s.verdict().since_s, ref.verdict.since_s);
+  EXPECT_EQ(s.verdict().indicator_max, ref.verdict.indicator_max);
+  EXPECT_EQ(s.stats().steps, ref.stats.steps);
+  ASSERT_EQ(pieces.size(), whole.size());
+  for (std::size_t k = 0; k < whole.size(); ++k) {
+    ASSERT_EQ(pieces[k].first, whole[k].first);
+    ASSERT_EQ(pieces[k].second, whole[k].second) << "t = " << whole[k].first;
+  }
+}
+
+TEST(StepApi, StopWhenUnstableEndsAtTheVerdict) {
+  // integrator.stop_when_unstable: the spin-out ends at the first output instant at or after the
+  // verdict's time, with the verdict, samples and state of the full run up to there; a stable run is
+  // bit-identical with and without it.
+  const auto prep = analysis::prepare_scenario(kScenarios + "speed_study_7mps.yaml");
+  auto opt = prep.options();
+  using Rows = std::vector<std::pair<double, std::vector<double>>>;
+  Rows full, cut;
+  const auto keep = [](Rows& r) { return [&r](const sim::Sample& s) { r.emplace_back(s.t, std::vector<double>(s.x.begin(), s.x.end())); }; };
+  const auto a = sim::simulate(*prep.model, opt, keep(full));
+  opt.integrator.stop_when_unstable = true;
+  const auto b = sim::simulate(*prep.model, opt, keep(cut));
+  ASSERT_EQ(a.status, sim::Status::Unstable);
+  EXPECT_EQ(b.status, sim::Status::Unstable);
+  EXPECT_EQ(b.verdict.since_s, a.verdict.since_s);
+  EXPECT_EQ(b.message, a.message.substr(0, a.message.find(" (max")) + b.message.substr(b.message.find(" (max")));
+  EXPECT_GE(b.t_end, a.verdict.since_s);
+  EXPECT_LT(b.t_end, a.verdict.since_s + opt.output_interval_s + 1e-9);
+  EXPECT_LT(10 * b.stats.rhs_evaluations, 6 * a.stats.rhs_evaluations);  // 1.83 s of the 10 s
+  ASSERT_FALSE(cut.empty());
+  EXPECT_EQ(cut.back().first, b.t_end);
+  ASSERT_LT(cut.size(), full.size());
+  for (std::size_t k = 0; k < cut.size(); ++k) {
+    ASSERT_EQ(cut[k].first, full[k].first);
+    ASSERT_EQ(cut[k].second, full[k].second) << "t = " << full[k].first;
+  }
+  EXPECT_EQ(b.final_state, cut.back().second);
+
+  const auto stable = analysis::prepare_scenario(kScenarios + "brake_turn_kb1.3.yaml");
+  auto o2 = stable.options();
+  const auto c = sim::simulate(*stable.model, o2);
+  o2.integrator.stop_when_unstable = true;
+  const auto d = sim::simulate(*stable.model, o2);
+  EXPECT_EQ(c.status, sim::Status::Completed);
+  EXPECT_EQ(d.status, sim::Status::Completed);
+  EXPECT_EQ(c.t_end, d.t_end);
+  EXPECT_EQ(c.final_state, d.final_state);
+  EXPECT_EQ(c.stats.steps, d.stats.steps);
+  ASSERT_EQ(c.events.size(), d.events.size());
+  EXPECT_EQ(c.events.at(0).t, d.events.at(0).t);
+}
+
 TEST(StepApi, InputsChangeBetweenSteps) {
   // Prescribed belt speeds declared as inputs: setting them from outside turns the vehicle exactly as a
   // schedule with the same values does.

@@ -86,6 +86,10 @@ struct Simulator::Impl {
   bool pending = false;
   int pending_k = -1;
   double pending_t = 0.0;
+  // The last accepted step ends past the requested end time: its after-step hook and monitor wait
+  // until its grid samples are out (as in one advance_to over the whole step), and are dropped if the
+  // step is abandoned (an input changed inside it) or lies beyond the run's end.
+  bool step_end_pending = false;
   std::unique_ptr<Stepper> stepper;
   std::vector<double> g_prev, g_new, g_tmp;
   State tmp, y_out, x_stop;
@@ -223,6 +227,13 @@ struct Simulator::Impl {
     return first;
   }
 
+  void finish_step() {
+    if (!step_end_pending) return;
+    step_end_pending = false;
+    model.after_step(t_int, x_int, mode, *data);
+    model.monitor(t_int, x_int, mode, *data, verdict);
+  }
+
   void apply_event(int k, double tt) {
     auto ch = model.handle_event(static_cast<std::size_t>(k), tt, x, mode, *data);
     if (ch.changed) record(tt, std::move(ch.what));
@@ -284,6 +295,7 @@ struct Simulator::Impl {
       if (t_int >= t_end - 1e-15) {
         stepper->state_at(t_end, tmp);
         samples_until(t_end, state_at);
+        if (t_end >= t_int - 1e-15) finish_step();
         x = tmp;
         t = t_end;
         return true;
@@ -291,6 +303,7 @@ struct Simulator::Impl {
       // Grid samples between a previous advance_to's end and the integrator's time are that step's
       // (dense output), not the next step's.
       if (t_int > t) samples_until(t_int, state_at);
+      finish_step();
       const double t0 = t_int;
       double t1 = t0;
       const long rhs0 = stats.rhs_evaluations;
@@ -334,8 +347,8 @@ struct Simulator::Impl {
         x_int = stepper->current_state();
         t_int = t1;
         g_prev.swap(g_new);
-        model.after_step(t_int, x_int, mode, *data);
-        model.monitor(t_int, x_int, mode, *data, verdict);
+        step_end_pending = true;
+        if (t1 <= t_end) finish_step();  // else when its samples past t_end are out
         report_progress(std::min(t_int, t_end));
         if (t1 >= t_end) {
           stepper->state_at(t_end, tmp);
@@ -475,6 +488,7 @@ void Simulator::initialize(double t0, std::span<const double> x0, int mode) {
   s.resolve(t0);
   s.restart = true;
   s.pending = false;
+  s.step_end_pending = false;
   s.next_k = s.interval > 0.0 ? static_cast<long>(std::floor(t0 / s.interval + 1e-9)) + 1 : 1;
   s.emit(t0, s.x);
 }
@@ -517,6 +531,7 @@ void Simulator::set_input(std::size_t index, double value) {
   s.resolve(s.t);
   s.restart = true;  // the right-hand side jumps here
   s.pending = false;  // a discontinuity located with the old inputs no longer holds
+  s.step_end_pending = false;  // the integrator restarts here: the step past t is abandoned
 }
 
 void Simulator::set_input(std::string_view name, double value) {
@@ -585,13 +600,33 @@ SimulationResult simulate(const Model& model, const SimulationOptions& options, 
   sim.set_progress(on_progress, options.duration_s);
   sim.set_sampling(options.output_interval_s, on_sample, std::move(output_columns));
   sim.initialize(0.0);
-  bool ok = true;
+  bool ok = true, stopped = false;
+  const bool stop = options.integrator.stop_when_unstable;
+  const double every = options.output_interval_s > 0.0 ? options.output_interval_s : 1e-3 * options.duration_s;
+  long k = 0;
+  // With stop_when_unstable, the verdict is looked at on every output instant before t_to (the adaptive
+  // methods do not change their steps for that; the instant's sample is out already), and the run
+  // ends at the first one found unstable.
+  auto check_on_the_way = [&](double t_to) {
+    while (stop && ok && !stopped) {
+      const double tk = static_cast<double>(k + 1) * every;
+      if (!(tk < t_to - 1e-12)) break;
+      ++k;
+      if (tk > sim.time()) ok = sim.advance_to(tk);
+      stopped = ok && sim.verdict().unstable;
+    }
+  };
   for (double ts : snapshots.times_s) {
+    check_on_the_way(ts);
+    if (!ok || stopped) break;
     if (ts > sim.time() && !(ok = sim.advance_to(ts))) break;
     if (snapshots.observer) snapshots.observer(Sample{ts, sim.mode(), sim.state(), {}});
   }
-  ok = ok && sim.advance_to(options.duration_s);
-  if (ok) sim.emit_sample();
+  check_on_the_way(options.duration_s);
+  if (!stopped) {
+    ok = ok && sim.advance_to(options.duration_s);
+    if (ok) sim.emit_sample();
+  }
   SimulationResult r;
   r.status = sim.status();
   r.message = sim.message();

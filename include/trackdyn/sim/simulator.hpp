@@ -34,6 +34,9 @@ struct IntegratorOptions {
   double min_step_s = 1e-12;     // dopri5: a step collapsing below this is a failure
   int max_steps = 20000000;     // accepted + rejected steps over the whole run
   double max_wall_time_s = 600;  // wall-clock budget of one run
+  // simulate(): end the run at the first output instant at or after the model's monitor judged it
+  // unstable (a spin-out map needs the verdict, not the spinning vehicle).
+  bool stop_when_unstable = false;
 
   template <class V>
   void visit(V& v) {
@@ -51,12 +54,16 @@ struct IntegratorOptions {
     v.field("max_wall_time_s", max_wall_time_s,
             {.unit = "s", .doc = "wall-clock budget of one run; beyond it the run fails", .min = 0.0, .max = 86400.0,
              .min_open = true});
+    v.field("stop_when_unstable", stop_when_unstable,
+            {.doc = "end the run at the first output instant after the model's monitor judged it unstable (e.g. a "
+                    "spin-out; status unstable, t_end_s that instant) instead of running to duration_s"});
   }
 };
 
 enum class Status {
   Completed,         // reached the end time; the verdict is stable
-  Unstable,          // reached the end time, but the model's monitor judged it unstable (spin-out, ...)
+  Unstable,          // the model's monitor judged it unstable (spin-out, ...): the run reached the end time,
+                     // or, with integrator.stop_when_unstable, ended at the next output instant
   IntegratorFailed,  // step collapse, non-finite state or work budget: time and state are in the message
 };
 const char* to_string(Status s);
