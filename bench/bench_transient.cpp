@@ -155,17 +155,22 @@ BENCHMARK(BM_BrakeTurn10sOutputsOnly)->Unit(benchmark::kMillisecond);
 
 // What `trackdyn run` simulates for the kb = 1.3 run (analysis::run_prepared: the 100 Hz samples feed
 // the summary), without --out (Arg 0: only the summary's columns are computed) and with --out's CSV
-// writer streaming to a temporary file (Arg 1: every column, formatted and written). Their ratio is
+// writer streaming to a temporary file (Arg 1: every column, formatted and written; Arg 2: `--columns
+// x_m,y_m,heading_rad,u_mps,v_mps,yaw_rate_radps,side_slip_deg`, state outputs only). Their ratio is
 // the cost of the CSV as the CLI's CPU figure measures it, without the process's set-up.
 static void BM_BrakeTurn10sRun(benchmark::State& state) {
   const auto& prep = brake_turn_scenario();
-  const bool csv = state.range(0) == 1;
+  const bool csv = state.range(0) >= 1;
+  std::vector<std::size_t> kept;
+  if (state.range(0) == 2)
+    for (const char* name : {"x_m", "y_m", "heading_rad", "u_mps", "v_mps", "yaw_rate_radps", "side_slip_deg"})
+      kept.push_back(*find_variable(prep.model->output_variables(), name));
   std::FILE* f = csv ? std::tmpfile() : nullptr;
   if (csv && !f) {
     state.SkipWithError("no temporary file");
     return;
   }
-  io::OutputCsv table(*prep.model);
+  io::OutputCsv table(*prep.model, kept);
   for (auto _ : state) {
     if (f) std::rewind(f);
     auto on_sample = [&](const sim::Sample& s) {
@@ -175,7 +180,7 @@ static void BM_BrakeTurn10sRun(benchmark::State& state) {
         table.clear();
       }
     };
-    auto res = analysis::run_prepared(prep, csv ? sim::SampleObserver(on_sample) : sim::SampleObserver());
+    auto res = analysis::run_prepared(prep, csv ? sim::SampleObserver(on_sample) : sim::SampleObserver(), {}, {}, kept);
     if (f) {
       std::fwrite(table.text().data(), 1, table.size(), f);
       table.clear();
@@ -183,9 +188,9 @@ static void BM_BrakeTurn10sRun(benchmark::State& state) {
     benchmark::DoNotOptimize(res);
   }
   if (f) std::fclose(f);
-  state.SetLabel(csv ? "--out (CSV)" : "no --out");
+  state.SetLabel(!csv ? "no --out" : kept.empty() ? "--out (CSV)" : "--out --columns (7 state outputs)");
 }
-BENCHMARK(BM_BrakeTurn10sRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BrakeTurn10sRun)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // One CSV number (7 significant digits): every output value of the kb = 1.3 run's 100 Hz samples
 // (50 000 numbers of all the run's magnitudes, in row order), formatted one after the other;
