@@ -159,6 +159,19 @@ TEST(StepApi, StopWhenUnstableEndsAtTheVerdict) {
     ASSERT_EQ(cut[k].second, full[k].second) << "t = " << full[k].first;
   }
   EXPECT_EQ(b.final_state, cut.back().second);
+  // Without an output grid the run still ends with a sample at its last instant.
+  auto no_grid = opt;
+  no_grid.output_interval_s = 0.0;
+  Rows sparse;
+  const auto e = sim::simulate(*prep.model, no_grid, keep(sparse));
+  EXPECT_EQ(e.status, sim::Status::Unstable);
+  EXPECT_LT(e.t_end, opt.duration_s);
+  ASSERT_FALSE(sparse.empty());
+  EXPECT_EQ(sparse.back().first, e.t_end);
+  // fixed_rk4 would cut its steps at the checks: refused before the run.
+  auto rk4 = opt;
+  rk4.integrator.method = sim::IntegrationMethod::FixedRk4;
+  EXPECT_THROW(sim::simulate(*prep.model, rk4), ConfigError);
 
   const auto stable = analysis::prepare_scenario(kScenarios + "brake_turn_kb1.3.yaml");
   auto o2 = stable.options();

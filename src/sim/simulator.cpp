@@ -576,6 +576,9 @@ void check_budget(const SimulationOptions& options) {
   const auto& io = options.integrator;
   schema::validate(IntegratorOptions(io));
   if (io.method != IntegrationMethod::FixedRk4) return;
+  if (io.stop_when_unstable)  // simulate() looks at the verdict between advance_to calls, which cut fixed steps
+    throw ConfigError({}, "integrator.stop_when_unstable",
+                      "needs an adaptive method (dopri5 or cvode): fixed_rk4 would end a step at every check");
   const double least_steps = options.duration_s / io.fixed_step_s;
   if (least_steps > io.max_steps)
     throw ConfigError({}, "integrator.fixed_step_s",
@@ -604,9 +607,9 @@ SimulationResult simulate(const Model& model, const SimulationOptions& options, 
   const bool stop = options.integrator.stop_when_unstable;
   const double every = options.output_interval_s > 0.0 ? options.output_interval_s : 1e-3 * options.duration_s;
   long k = 0;
-  // With stop_when_unstable, the verdict is looked at on every output instant before t_to (the adaptive
-  // methods do not change their steps for that; the instant's sample is out already), and the run
-  // ends at the first one found unstable.
+  // With stop_when_unstable, the verdict is looked at on every output instant before t_to (every
+  // 1/1000 of the run without a grid; the adaptive methods do not change their steps for that), and
+  // the run ends at the first one found unstable.
   auto check_on_the_way = [&](double t_to) {
     while (stop && ok && !stopped) {
       const double tk = static_cast<double>(k + 1) * every;
@@ -626,6 +629,8 @@ SimulationResult simulate(const Model& model, const SimulationOptions& options, 
   if (!stopped) {
     ok = ok && sim.advance_to(options.duration_s);
     if (ok) sim.emit_sample();
+  } else if (!(options.output_interval_s > 0.0)) {
+    sim.emit_sample();  // without a grid the instant had no sample: the run's last one, as at the end
   }
   SimulationResult r;
   r.status = sim.status();

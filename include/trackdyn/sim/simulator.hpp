@@ -56,7 +56,8 @@ struct IntegratorOptions {
              .min_open = true});
     v.field("stop_when_unstable", stop_when_unstable,
             {.doc = "end the run at the first output instant after the model's monitor judged it unstable (e.g. a "
-                    "spin-out; status unstable, t_end_s that instant) instead of running to duration_s"});
+                    "spin-out; status unstable, t_end_s that instant) instead of running to duration_s; dopri5 and "
+                    "cvode only"});
   }
 };
 
