@@ -170,10 +170,8 @@ int run_scenario(const RunOptions& o) {
   const auto prep = analysis::prepare_scenario(o.scenario, o.sets);  // all validation before any output
   const sim::Model& model = *prep.model;
   const std::vector<std::size_t> kept = chosen_columns(o.columns, model, o.scenario);
-  VariableList outputs;  // the CSV's columns after t_s
-  for (std::size_t j = 0; j < (kept.empty() ? model.output_variables().size() : kept.size()); ++j)
-    outputs.push_back(model.output_variables()[kept.empty() ? j : kept[j]]);
   io::OutputCsv table(model, kept);  // header and rows (text in memory, streamed to the file in chunks)
+  const VariableList outputs = table.variables();  // the CSV's columns after t_s
   if (!prep.impossible.empty()) {
     // A physical status, not bad input (e.g. no stationary circle for the calibration): the summary says
     // why, and nothing is simulated.
@@ -325,7 +323,7 @@ int run_scenarios(const RunOptions& o) {
   for (const auto& f : o.scenarios) {  // every scenario's options are checked before any runs
     const auto prep = analysis::prepare_scenario(f, o.sets);
     CellMaps::plan(o.cell_maps, prep, !o.out_dir.empty());
-    if (prep.impossible.empty()) (void)chosen_columns(o.columns, *prep.model, f);
+    (void)chosen_columns(o.columns, *prep.model, f);  // as run_scenario checks them, impossible or not
   }
   int worst = kOk;
   std::vector<std::string> dirs;

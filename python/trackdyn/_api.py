@@ -83,8 +83,9 @@ def run_batch(scenarios, overrides_list=None, *, threads=None, output_interval_s
     Raises:
         ConfigError: the first bad scenario (lowest index); no results are returned then.
 
-    The GIL is released for the whole batch; each case is prepared and run on a worker thread, with each
-    file parsed once per thread and stationary calibrations shared among the cases that have the same.
+    The GIL is released while the cases run; each case is prepared and run on a worker thread, with each
+    file parsed once per thread and stationary calibrations shared among the cases that have the same,
+    and the worker holds the GIL only to turn its finished case into Python objects.
     """
     scenarios = list(scenarios)
     docs = [_inputs.document(s, "scenarios[%d]" % i, label="scenarios[%d]" % i, base_dir=base_dir)

@@ -196,13 +196,17 @@ OutputCsv::OutputCsv(const sim::Model& model, std::vector<std::size_t> columns, 
   reserve(chunk_ + 2 * kRoom * (n + 1));  // a full chunk and a row: grows only for long mode names
 }
 
+VariableList OutputCsv::variables() const {
+  const auto& outs = model_.output_variables();
+  if (columns_.empty()) return outs;
+  VariableList v;
+  for (const std::size_t k : columns_) v.push_back(outs[k]);
+  return v;
+}
+
 std::string OutputCsv::header() const {
   std::string h = "t_s";
-  const auto& outs = model_.output_variables();
-  if (columns_.empty())
-    for (const auto& v : outs) h += "," + v.name;
-  else
-    for (const std::size_t k : columns_) h += "," + outs[k].name;
+  for (const auto& v : variables()) h += "," + v.name;
   return h + "\n";
 }
 

@@ -41,6 +41,8 @@ class OutputCsv {
   explicit OutputCsv(const sim::Model& model, std::size_t chunk_bytes = 1 << 14);
   // Only the outputs `columns` (indices into model.output_variables(), in that order) after t_s.
   OutputCsv(const sim::Model& model, std::vector<std::size_t> columns, std::size_t chunk_bytes = 1 << 14);
+  // The declared outputs written after t_s, in order.
+  VariableList variables() const;
   std::string header() const;
   // Appends one row; y.size() == model.output_variables().size() (with columns: only those are read).
   void add_row(double t, std::span<const double> y);
