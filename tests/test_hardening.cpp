@@ -2,6 +2,7 @@
 // ConfigError naming the file and the full dotted field.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -66,6 +67,28 @@ TEST(Hardening, DuplicateKeysNameBothLines) {
   const auto nested = read_error<Vehicle>("mass_kg: 1\ntrack:\n  gauge_m: 1\n  gauge_m: 2\n");
   EXPECT_EQ(nested.field(), "track.gauge_m");
   EXPECT_NE(nested.problem().find("line 3 and again on line 4"), std::string::npos) << nested.what();
+}
+
+// A few lines of aliases of aliases (9^10 values once expanded, a "billion laughs") end in a
+// ConfigError at once instead of a walk that would take hours; a small alias still works.
+TEST(Hardening, AliasBombIsRefusedQuickly) {
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 10; ++level) {
+    const std::string name = std::to_string(level), prev = std::to_string(level - 1);
+    bomb.append("a").append(name).append(": &a").append(name).append(" [");
+    for (int k = 0; k < 9; ++k) bomb.append(k ? ", *a" : "*a").append(prev);
+    bomb.append("]\n");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto e = read_error<Vehicle>(bomb, "bomb.yaml");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(e.file(), "bomb.yaml");
+  EXPECT_NE(e.problem().find("expands to more than 1000000 values"), std::string::npos) << e.what();
+  EXPECT_LT(seconds, 20.0);  // a guard against the exponential walk (~0.2 s here; ~9^10 node visits without the count)
+  Vehicle v;
+  io::YamlReader::from_string(replaced(slurp(kCvrt), "x_m: 0.0\n  y_m: 0.0", "x_m: &zero 0.0\n  y_m: *zero"), "alias.yaml")
+      .read(v);
+  EXPECT_EQ(v.cog.y_m, 0.0);
 }
 
 TEST(Hardening, SecondDocumentIsRejected) {

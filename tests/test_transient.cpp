@@ -157,6 +157,46 @@ TEST(Transient, WithTheDriveDisengagedKineticEnergyNeverIncreases) {
   EXPECT_LT(std::abs(r.final_hull.yaw_rate_radps), 1e-3);
 }
 
+TEST(Transient, RollingResistanceSlowsACoastingVehicleAndDissipatesItsWork) {
+  // Straight coasting on free-rolling tracks (zero sprocket torques) with rolling resistance SRR: the
+  // resistance retards the hull, m du/dt = -SRR m g (u >> v_reg), and what the hull and the tracks
+  // lose is its work SRR m g * distance (the drive wheels carry no part of it: an external
+  // resistance, not a torque that could push the belts). Failed before the fix: the drive received
+  // F_L + rolling resistance, so the belts ran ahead, the ground pushed the hull on, and the vehicle
+  // kept its 4 m/s with its energy constant.
+  Terrain t = go_terrain();
+  const double srr = 0.05;
+  t.specific_rolling_resistance = srr;
+  driveline::PrescribedTorquesParams p;
+  p.left_torque_Nm = driveline::Schedule::constant(0.0);
+  p.right_torque_Nm = driveline::Schedule::constant(0.0);
+  p.wheel_inertia_kgm2 = 2.0;
+  const driveline::PrescribedTorquesDrive d(p, 0.275);
+  const auto m = model(go_vehicle(), t);
+  const double g = m.gravity_mps2;
+  auto o = options(6.0, 4.0, 0.01);
+  double e_prev = INFINITY, e_first = 0.0, u_first = 0.0, x_prev = 0.0, work = 0.0;
+  bool first = true;
+  const auto r = simulate(m, d, o, [&](const Sample& s) {
+    const double e = hull_kinetic_energy(m, s.hull) + s.drive.kinetic_energy_J;
+    if (first) {
+      e_first = e;
+      u_first = s.hull.u_mps;
+      first = false;
+    } else {
+      work += srr * m.mass_kg * g * (s.hull.x_m - x_prev);  // u >> v_reg: tanh = 1 to 1e-100
+    }
+    EXPECT_LT(e, e_prev) << s.t;  // strictly dissipative while it moves
+    e_prev = e;
+    x_prev = s.hull.x_m;
+  });
+  ASSERT_EQ(r.status, SimStatus::Completed) << r.message;
+  // Deceleration SRR g: after 6 s at 0.49 m/s^2 the speed is 4 - 2.94 m/s (a track with inertia takes
+  // a little of the kinetic energy, hence the 2 %).
+  EXPECT_NEAR((u_first - r.final_hull.u_mps) / (srr * g * 6.0), 1.0, 0.02) << r.final_hull.u_mps;
+  EXPECT_NEAR((e_first - e_prev) / work, 1.0, 0.02);
+}
+
 TEST(Transient, SteadyStateRadiusMatchesTheSteadyStateAnalysis) {
   // Many road wheels, uniform load (CoG central, no load transfer), isotropic mu, low speed: the
   // transient model's steady radius must match the RMCS analysis within 1 %.

@@ -84,11 +84,20 @@ bool quote_closed(const std::string& text, std::size_t pos) {
 
 std::string key_path(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
-// Duplicate keys (yaml-cpp keeps the first silently), unterminated quotes, anchors/aliases to
-// mappings (which would let a small file expand exponentially) are all rejected here.
+// Duplicate keys (yaml-cpp keeps the first silently), unterminated quotes, nesting deeper than 64
+// levels, and documents that expand to more than kMaxNodes values are all rejected here. Aliases
+// (`*name`) are expanded where they stand, so a file of a few lines with aliases of aliases would
+// expand exponentially (a "billion laughs"): the count stops the walk at the first kMaxNodes + 1
+// values, long before it takes time or memory.
+constexpr std::size_t kMaxNodes = 1000000;
+
 void check_tree(const YAML::Node& n, const std::string& text, const std::string& label, const std::string& path,
-                int depth) {
+                int depth, std::size_t& nodes) {
   if (depth > 64) throw ConfigError(label, path, "nested more than 64 levels deep");
+  if (++nodes > kMaxNodes)
+    throw ConfigError(label, path,
+                      fmt::format("the document expands to more than {} values (aliases of aliases?): give the values "
+                                  "themselves", kMaxNodes));
   if (n.IsScalar()) {
     const auto m = n.Mark();
     if (n.Tag() == "!" && m.pos >= 0 && !quote_closed(text, static_cast<std::size_t>(m.pos)))
@@ -97,21 +106,21 @@ void check_tree(const YAML::Node& n, const std::string& text, const std::string&
   }
   if (n.IsSequence()) {
     std::size_t i = 0;
-    for (const auto& e : n) check_tree(e, text, label, fmt::format("{}[{}]", path, i++), depth + 1);
+    for (const auto& e : n) check_tree(e, text, label, fmt::format("{}[{}]", path, i++), depth + 1, nodes);
     return;
   }
   if (!n.IsMap()) return;
   std::map<std::string, YAML::Mark> seen;
   for (const auto& kv : n) {
     if (!kv.first.IsScalar()) throw ConfigError(label, path, syntax_error(kv.first.Mark(), "expected a plain text key"));
-    check_tree(kv.first, text, label, path, depth + 1);
+    check_tree(kv.first, text, label, path, depth + 1, nodes);
     const std::string key = kv.first.Scalar();
     const auto [it, fresh] = seen.emplace(key, kv.first.Mark());
     if (!fresh)
       throw ConfigError(label, key_path(path, key),
                         fmt::format("duplicate key: given on line {} and again on line {} (give it once)",
                                     it->second.line + 1, kv.first.Mark().line + 1));
-    check_tree(kv.second, text, label, key_path(path, key), depth + 1);
+    check_tree(kv.second, text, label, key_path(path, key), depth + 1, nodes);
   }
 }
 
@@ -163,7 +172,8 @@ YAML::Node parse_document(const std::string& text, const std::string& label) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(label, {}, syntax_error(e.mark, e.msg));
   }
-  check_tree(root, text, label, {}, 0);
+  std::size_t nodes = 0;
+  check_tree(root, text, label, {}, 0, nodes);
   return root;
 }
 

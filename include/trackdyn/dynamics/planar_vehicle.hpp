@@ -107,9 +107,12 @@ HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveli
 HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveline::SidePair belt_speeds_mps,
                              contact::WheelForce* wheels_left = nullptr, contact::WheelForce* wheels_right = nullptr);
 
-// The longitudinal ground forces each drive wheel must react: friction F_L plus rolling resistance.
+// The longitudinal ground forces each drive wheel must react: the friction force F_L on its belt.
+// Rolling resistance is an external resistance on the hull (it retards the hull at SRR g and
+// dissipates SRR G u); the drive pays for it through the traction F_L that balances it, not as a
+// second load (which, added with its sign, would push the belts and feed energy in).
 inline driveline::SidePair drive_forces(const HullEvaluation& e) {
-  return {e.left.longitudinal_N + e.rolling_resistance_left_N, e.right.longitudinal_N + e.rolling_resistance_right_N};
+  return {e.left.longitudinal_N, e.right.longitudinal_N};
 }
 
 // Positions of the two contact centres relative to the CoG in body axes.
