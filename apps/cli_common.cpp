@@ -1,6 +1,8 @@
 #include "cli_common.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +14,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -31,7 +34,17 @@ double to_number(const std::string& s, const std::string& option) {
 }
 }  // namespace
 
-std::vector<double> parse_values(const std::string& text, const std::string& option, std::size_t max_count) {
+std::string count_text(double n) { return n <= 1e12 ? fmt::format("{:.0f}", n) : fmt::format("{:.3g}", n); }
+
+std::string bytes_text(double b) {
+  if (b < 1e3) return fmt::format("{:.0f} bytes", b);
+  if (b < 1e6) return fmt::format("{:.3g} kB", b / 1e3);
+  if (b < 1e9) return fmt::format("{:.3g} MB", b / 1e6);
+  return fmt::format("{:.3g} GB", b / 1e9);
+}
+
+std::vector<double> parse_values(const std::string& text, const std::string& option, std::size_t max_count,
+                                 const std::string& remedy, const std::string& noun) {
   std::vector<double> out;
   if (text.find(':') != std::string::npos) {
     const auto a = text.find(':'), b = text.find(':', a + 1);
@@ -42,8 +55,8 @@ std::vector<double> parse_values(const std::string& text, const std::string& opt
       throw UsageError(fmt::format("option {}: expected FROM <= TO and STEP > 0, got '{}'", option, text));
     const double count = std::floor((to - from) / step + 1e-9);
     if (!(count + 1.0 <= static_cast<double>(max_count)))
-      throw UsageError(fmt::format("option {}: '{}' gives {:.0f} cases, above the limit of {} (raise it with --max-cases N)",
-                                   option, text, count + 1.0, max_count));
+      throw UsageError(fmt::format("option {}: '{}' gives {} {}, above the limit of {} ({})", option, text,
+                                   count_text(count + 1.0), noun, max_count, remedy));
     for (long i = 0; i <= static_cast<long>(count); ++i) out.push_back(from + static_cast<double>(i) * step);
     return out;
   }
@@ -52,7 +65,7 @@ std::vector<double> parse_values(const std::string& text, const std::string& opt
     const auto comma = text.find(',', start);
     out.push_back(to_number(text.substr(start, comma - start), option));
     if (out.size() > max_count)
-      throw UsageError(fmt::format("option {}: more than {} values (raise the limit with --max-cases N)", option, max_count));
+      throw UsageError(fmt::format("option {}: more than {} {} ({})", option, max_count, noun, remedy));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -83,30 +96,69 @@ double parse_gradient_deg(const std::string& text, const std::string& option) {
   return deg;
 }
 
+void check_output_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::path existing = dir;  // the folder itself, or its nearest existing parent
+  while (!fs::exists(fs::symlink_status(existing, ec))) {
+    fs::path up = existing.parent_path();
+    if (up.empty()) up = ".";
+    if (up == existing) break;
+    existing = up;
+  }
+  if (!fs::is_directory(existing, ec))
+    throw UsageError(existing == dir ? fmt::format("cannot write {}: it is a file, not a folder", dir.string())
+                                     : fmt::format("cannot write {}: {} is a file, not a folder", dir.string(),
+                                                   existing.string()));
+  if (existing != dir) {  // to be made: its first missing folder is made and removed again
+    fs::path first = dir;
+    while (first.parent_path() != existing && !first.parent_path().empty() && first.parent_path() != first)
+      first = first.parent_path();
+    if (mkdir(first.c_str(), 0777) != 0)
+      throw UsageError(fmt::format("cannot write {}: {}", dir.string(), std::strerror(errno)));
+    rmdir(first.c_str());
+    return;
+  }
+  const fs::path probe = dir / fmt::format(".trackdyn-write-check-{}.tmp", getpid());
+  register_temp_file(probe);
+  const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  const int err = errno;
+  if (fd >= 0) {
+    close(fd);
+    unlink(probe.c_str());
+  }
+  unregister_temp_file(probe);
+  if (fd < 0) throw UsageError(fmt::format("cannot write {}: {}", dir.string(), std::strerror(err)));
+}
+
 OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_))
-    throw UsageError(fmt::format("--out {}: cannot create the output folder ({})", dir_.string(), ec.message()));
+    throw UsageError(fmt::format("cannot write {}: cannot create the folder ({})", dir_.string(),
+                                 ec ? ec.message() : "a file of that name is in the way"));
 }
 
 void OutputDir::write(const std::string& name, const std::string& content) const {
   const fs::path final_path = dir_ / name;
   const fs::path tmp = dir_ / (name + ".tmp");
   register_temp_file(tmp);
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << content;
-    f.close();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      unregister_temp_file(tmp);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
+  int err = 0;
+  errno = 0;
+  if (std::FILE* f = std::fopen(tmp.c_str(), "wb")) {
+    if (std::fwrite(content.data(), 1, content.size(), f) != content.size()) err = errno ? errno : EIO;
+    if (std::fclose(f) != 0 && err == 0) err = errno ? errno : EIO;
+  } else {
+    err = errno ? errno : EIO;
   }
-  fs::rename(tmp, final_path);
+  std::error_code ec;
+  if (err == 0) fs::rename(tmp, final_path, ec);
+  if (err != 0 || ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+  }
   unregister_temp_file(tmp);
+  if (err != 0) throw UsageError(fmt::format("cannot write {}: {}", dir_.string(), std::strerror(err)));
+  if (ec) throw UsageError(fmt::format("cannot write {}: {}", dir_.string(), ec.message()));
 }
 
 namespace {

@@ -22,9 +22,12 @@ struct UsageError : std::runtime_error {
 inline constexpr std::size_t kDefaultMaxCases = 100000;
 
 // "1.3:7.5:0.1" (inclusive range), "1.5,2,3" (list) or "2" (one value). The count is estimated before
-// any value is made; above `max_count` it is a UsageError naming the option and the limit.
+// any value is made; above `max_count` it is a UsageError naming the option, the limit and `remedy`
+// (how to stay within it: an option that exists for the command at hand); `noun` names what is counted.
 std::vector<double> parse_values(const std::string& text, const std::string& option,
-                                 std::size_t max_count = kDefaultMaxCases);
+                                 std::size_t max_count = kDefaultMaxCases,
+                                 const std::string& remedy = "raise it with --max-cases N",
+                                 const std::string& noun = "cases");
 // "5%" (rise over run) or "3deg" -> degrees. A bare number is a UsageError (5 could be % or deg).
 double parse_gradient_deg(const std::string& text, const std::string& option);
 
@@ -41,7 +44,17 @@ void install_signal_cleanup();
 // "a_x", "b_x"); an identical path twice gets a numeric suffix. Names never collide.
 std::vector<std::string> unique_output_names(const std::vector<std::string>& inputs);
 
+// A count or size for users: whole up to 1e12 ("1000001"), else 3 digits ("5e+299").
+std::string count_text(double n);
+// A number of bytes for users: "812 bytes", "3.2 kB", "92 MB", "2 GB".
+std::string bytes_text(double bytes);
+
+// The output folder `dir` (--out) can be made and written: checked before any work, creating nothing
+// (an existing folder gets a probe file, removed at once). UsageError "cannot write DIR: reason".
+void check_output_folder(const std::filesystem::path& dir);
+
 // Writes files as name.tmp then renames, so no reader ever sees a half-written file.
+// A failed write is a UsageError "cannot write DIR: reason" (exit 2).
 class OutputDir {
  public:
   explicit OutputDir(std::filesystem::path dir);

@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
 #include <chrono>
 #include <numbers>
 #include <cstdio>
@@ -14,6 +17,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.hpp"
 #include "cli_common.hpp"
 #include "provenance.hpp"
 #include "trackdyn/analysis/registry.hpp"
@@ -46,6 +50,7 @@ struct CellMaps {
   std::vector<double> times;
   std::vector<std::pair<std::string, std::string>> files;  // file name, CSV text
   const dynamics::PlanarModel* model = nullptr;
+  std::size_t rows_per_map = 0;  // cells of both tracks
 
   static CellMaps plan(const std::string& option, const analysis::PreparedScenario& prep, bool has_out) {
     CellMaps m;
@@ -56,7 +61,9 @@ struct CellMaps {
     } catch (const ConfigError& e) {
       throw UsageError(fmt::format("option --cell-maps: {}: {}", prep.file, e.problem()));
     }
-    m.times = parse_values(option, "--cell-maps");
+    m.rows_per_map = 2 * dynamic_cast<const contact::ShearCellsContact&>(*m.model->vehicle().contact).cell_count();
+    m.times = parse_values(option, "--cell-maps", kDefaultMaxCases, "one cells_t<T>.csv each: use a larger STEP",
+                           "map times");
     std::sort(m.times.begin(), m.times.end());
     m.times.erase(std::unique(m.times.begin(), m.times.end()), m.times.end());
     for (double t : m.times)
@@ -64,6 +71,8 @@ struct CellMaps {
         throw UsageError(fmt::format("option --cell-maps: {:g} s is outside the run, [0, {:g}] s", t, prep.setup.duration_s));
     return m;
   }
+  // The CSV text of all maps, estimated as timeseries.csv is (kCsvBytesPerValue per value).
+  double bytes_estimate() const;
   sim::Snapshots snapshots() {
     if (times.empty()) return {};
     return {times, [this](const sim::Sample& s) {
@@ -81,16 +90,29 @@ struct CellMaps {
   }
 };
 
+// A generous width of one value in a CSV file (digits, sign, exponent, comma), for the size estimates.
+constexpr double kCsvBytesPerValue = 12.0;
+
+double CellMaps::bytes_estimate() const {
+  return static_cast<double>(times.size()) * static_cast<double>(rows_per_map + 1) * kCsvBytesPerValue *
+         static_cast<double>(dynamics::cell_map_columns().size());
+}
+
 // Streams rows to DIR/name.tmp and renames on close: memory stays flat however long the run.
 class CsvStream {
  public:
-  CsvStream(const std::string& dir, const std::string& name) : final_(dir + "/" + name), tmp_(final_ + ".tmp") {
+  CsvStream(const std::string& dir, const std::string& name)
+      : dir_(dir), final_(dir + "/" + name), tmp_(final_ + ".tmp") {
     register_temp_file(tmp_);  // an interrupted run removes it (signal handler)
+    errno = 0;
     f_ = std::fopen(tmp_.c_str(), "w");
     if (!f_) {
+      const int err = errno ? errno : EIO;
       unregister_temp_file(tmp_);
-      throw UsageError("cannot write " + tmp_);
+      throw UsageError(fmt::format("cannot write {}: {}", dir_, std::strerror(err)));
     }
+    // The table comes in whole chunks (io::OutputCsv): each is one write(2), not split by stdio's buffer.
+    std::setvbuf(f_, nullptr, _IONBF, 0);
   }
   ~CsvStream() {
     if (f_) close();
@@ -98,19 +120,24 @@ class CsvStream {
   CsvStream(const CsvStream&) = delete;
   CsvStream& operator=(const CsvStream&) = delete;
   void write(std::string_view b) {
-    if (std::fwrite(b.data(), 1, b.size(), f_) != b.size()) ok_ = false;
+    if (ok_ && std::fwrite(b.data(), 1, b.size(), f_) != b.size()) fail();
   }
   void close() {
-    if (std::fclose(f_) != 0) ok_ = false;
+    if (std::fclose(f_) != 0 && ok_) fail();
     f_ = nullptr;
-    if (ok_) std::rename(tmp_.c_str(), final_.c_str());
-    else std::remove(tmp_.c_str());
+    if (ok_ && std::rename(tmp_.c_str(), final_.c_str()) != 0) fail();
+    if (!ok_) std::remove(tmp_.c_str());
     unregister_temp_file(tmp_);
-    if (!ok_) throw UsageError("cannot write " + final_ + " (disk full?)");
+    if (!ok_) throw UsageError(fmt::format("cannot write {}: {}", dir_, std::strerror(err_)));
   }
 
  private:
-  std::string final_, tmp_;
+  void fail() {
+    ok_ = false;
+    err_ = errno ? errno : EIO;
+  }
+  std::string dir_, final_, tmp_;
+  int err_ = 0;
   std::FILE* f_ = nullptr;
   bool ok_ = true;
 };
@@ -166,6 +193,27 @@ std::vector<std::size_t> chosen_columns(const std::vector<std::string>& names, c
   return kept;
 }
 
+// Output decided before starting, against --max-csv-bytes: timeseries.csv (rows on the grid, events add
+// a few) and the cell maps (every cell of both tracks at each time), at a generous width per value.
+void check_output_bytes(const RunOptions& o, const std::string& scenario, const analysis::PreparedScenario& prep,
+                        const CellMaps& maps, std::size_t outputs) {
+  const double interval = prep.setup.output_interval_s;
+  const double rows_est = interval > 0.0 ? prep.setup.duration_s / interval + 2.0 : 2.0;
+  const double csv_bytes = rows_est * kCsvBytesPerValue * static_cast<double>(outputs + 1);
+  if (csv_bytes > o.max_csv_bytes)
+    throw UsageError(fmt::format("{}: output.interval_s = {:g} s over duration_s = {:g} s gives {} rows, about {} of CSV, "
+                                 "more than --max-csv-bytes = {}: use a longer output.interval_s",
+                                 scenario, interval, prep.setup.duration_s, count_text(rows_est), bytes_text(csv_bytes),
+                                 bytes_text(o.max_csv_bytes)));
+  const double map_bytes = maps.bytes_estimate();
+  if (csv_bytes + map_bytes > o.max_csv_bytes)
+    throw UsageError(fmt::format("{}: --cell-maps {} gives {} maps of {} cells each, about {} of CSV ({} with timeseries.csv), "
+                                 "more than --max-csv-bytes = {}: use fewer --cell-maps times or fewer cells "
+                                 "(contact.shear_cells.cells_along, cells_across)",
+                                 scenario, o.cell_maps, maps.times.size(), maps.rows_per_map, bytes_text(map_bytes),
+                                 bytes_text(csv_bytes + map_bytes), bytes_text(o.max_csv_bytes)));
+}
+
 int run_scenario(const RunOptions& o) {
   const auto prep = analysis::prepare_scenario(o.scenario, o.sets);  // all validation before any output
   const sim::Model& model = *prep.model;
@@ -202,15 +250,8 @@ int run_scenario(const RunOptions& o) {
   std::unique_ptr<OutputDir> out;
   std::unique_ptr<CsvStream> csv;
   if (!o.out_dir.empty()) {
-    // Output decided before starting: rows on the grid (events add a few) times a generous row width.
-    const double interval = prep.setup.output_interval_s;
-    const double rows_est = interval > 0.0 ? prep.setup.duration_s / interval + 2.0 : 2.0;
-    const double bytes_est = rows_est * 12.0 * static_cast<double>(outputs.size() + 1);
-    if (bytes_est > o.max_csv_bytes)
-      throw UsageError(fmt::format("{}: output.interval_s = {:g} s over duration_s = {:g} s gives {:.3g} rows, about {:.3g} GB "
-                                   "of CSV, more than --max-csv-bytes = {:.3g} GB: use a longer output.interval_s",
-                                   o.scenario, interval, prep.setup.duration_s, rows_est, bytes_est / 1e9,
-                                   o.max_csv_bytes / 1e9));
+    check_output_bytes(o, o.scenario, prep, maps, outputs.size());
+    check_output_folder(o.out_dir);
     out = std::make_unique<OutputDir>(o.out_dir);
     csv = std::make_unique<CsvStream>(o.out_dir, "timeseries.csv");
     csv->write(table.header());
@@ -283,13 +324,13 @@ int run_scenario(const RunOptions& o) {
     for (const auto& line : prep.report) fmt::print("  {}\n", line);
     const auto yaw = find_variable(model.state_variables(), "yaw_rate_radps");
     for (const auto& e : res.events) {
-      if (yaw) fmt::print("  t = {:8.4f} s  {:<16} yaw rate {:.4f} rad/s\n", e.t, e.what, e.x[*yaw]);
+      if (yaw && std::isfinite(e.x[*yaw])) fmt::print("  t = {:8.4f} s  {:<16} yaw rate {:.4f} rad/s\n", e.t, e.what, e.x[*yaw]);
       else fmt::print("  t = {:8.4f} s  {}\n", e.t, e.what);
     }
     fmt::print("  end t = {:.3f} s", res.t_end);
     const nlohmann::json summary = summary_json(outcome.summary);
     for (const auto& [k, v] : summary.items())
-      if (v.is_number()) fmt::print(", {} {:.4g}", k, v.get<double>());
+      if (v.is_number() && std::isfinite(v.get<double>())) fmt::print(", {} {:.4g}", k, v.get<double>());
     fmt::print("\n  status: {}{}{}\n", sim::to_string(status), message.empty() ? "" : ": ", message);
     fmt::print("  {} steps, {} RHS evaluations, {:.2f} ms CPU\n", res.stats.steps, res.stats.rhs_evaluations, 1e3 * cpu);
   }
@@ -322,9 +363,11 @@ int run_scenarios(const RunOptions& o) {
   }
   for (const auto& f : o.scenarios) {  // every scenario's options are checked before any runs
     const auto prep = analysis::prepare_scenario(f, o.sets);
-    CellMaps::plan(o.cell_maps, prep, !o.out_dir.empty());
-    (void)chosen_columns(o.columns, *prep.model, f);  // as run_scenario checks them, impossible or not
+    const CellMaps maps = CellMaps::plan(o.cell_maps, prep, !o.out_dir.empty());
+    const auto kept = chosen_columns(o.columns, *prep.model, f);  // as run_scenario checks them, impossible or not
+    if (!o.out_dir.empty()) check_output_bytes(o, f, prep, maps, io::OutputCsv(*prep.model, kept).variables().size());
   }
+  if (!o.out_dir.empty()) check_output_folder(o.out_dir);
   int worst = kOk;
   std::vector<std::string> dirs;
   const auto names = unique_output_names(o.scenarios);  // two x.yaml in different folders never share one
@@ -393,12 +436,24 @@ void add_run_commands(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->add_flag("--quiet,-q", o->quiet, "no report on stdout, no progress");
   cmd->add_option("--max-csv-bytes", o->max_csv_bytes,
-                  "refuse a run whose CSV would be larger than this (estimated before starting; default 2e9)")
-      ->check(CLI::PositiveNumber);
+                  "refuse a run whose CSV files (timeseries.csv and the cell maps) would be larger than this many bytes "
+                  "(estimated before starting; default 2e9)")
+      ->check(finite_number(0.0, 1e15, true, "bytes"));
   cmd->callback([o, &exit_code] { exit_code = run_scenarios(*o); });
 }
 
 namespace {
+// `stationary` and `study timestep` run the planar model's own drive (dynamics::prepare_run): a scenario of
+// another model is named as such, not by the first planar field it lacks.
+void require_planar(const std::string& scenario, const std::vector<std::string>& sets, const std::string& command) {
+  const auto& entry = analysis::scenario_model(scenario, sets);
+  if (entry.name != "planar")
+    throw ConfigError(scenario, "model",
+                      fmt::format("`trackdyn {}` needs a scenario of the planar model (model: planar), this scenario's "
+                                  "model is '{}'",
+                                  command, entry.name));
+}
+
 struct StudyOptions {
   std::string scenario, out_dir, steps = "0.1,0.03,0.01,0.003,0.001,0.0003,0.0001";
   std::vector<std::string> sets;
@@ -408,7 +463,7 @@ struct StudyOptions {
 // Fixed-step RK4 at each step size, plus the adaptive reference: yaw rate at the first drive event
 // (full braking) and CPU time, as in Thuvesen 1997, Figs. 6.6 and 6.7.
 int run_timestep_study(const StudyOptions& o) {
-  const auto steps = parse_values(o.steps, "--steps");
+  const auto steps = parse_values(o.steps, "--steps", kDefaultMaxCases, "give fewer step sizes", "step sizes");
   for (double dt : steps) {  // every step is checked before anything runs or is written
     auto check = sim::IntegratorOptions{};
     check.fixed_step_s = dt;
@@ -418,14 +473,16 @@ int run_timestep_study(const StudyOptions& o) {
       throw UsageError(fmt::format("option --steps: {}", e.problem()));
     }
   }
+  require_planar(o.scenario, o.sets, "study timestep");
+  if (o.plot && o.out_dir.empty()) throw UsageError("--plot needs --out DIR");
   auto prep = dynamics::prepare_run(o.scenario, o.sets);
+  if (!o.out_dir.empty()) check_output_folder(o.out_dir);  // before the runs, not after them
   if (!prep.calibration_failure.empty()) {
     fmt::print("stationary calibration: {}\n", prep.calibration_failure);
     return kImpossible;
   }
   std::unique_ptr<OutputDir> out;
   if (!o.out_dir.empty()) out = std::make_unique<OutputDir>(o.out_dir);
-  else if (o.plot) throw UsageError("--plot needs --out DIR");
   fmt::memory_buffer csv;
   fmt::format_to(std::back_inserter(csv), "method,step_s,event_time_s,yaw_rate_at_event_radps,cpu_s,steps,rhs_evaluations,status\n");
   fmt::print("{:>10} {:>12} {:>14} {:>18} {:>10} {:>9}\n", "method", "step [s]", "event t [s]", "yaw rate [rad/s]",
@@ -439,7 +496,9 @@ int run_timestep_study(const StudyOptions& o) {
     const double te = has ? res.events.front().t : std::nan(""), yr = has ? res.events.front().hull.yaw_rate_radps : std::nan("");
     fmt::format_to(std::back_inserter(csv), "{},{},{},{},{:.6g},{},{},{}\n", method, dt, has ? fmt::format("{:.9g}", te) : "",
                    has ? fmt::format("{:.9g}", yr) : "", cpu, res.steps, res.rhs_evaluations, dynamics::to_string(res.status));
-    fmt::print("{:>10} {:>12.6g} {:>14.6f} {:>18.6f} {:>10.3f} {:>9}  {}\n", method, dt, te, yr, 1e3 * cpu, res.steps,
+    // No event: "-" in the table (an empty cell in the CSV), never a "nan".
+    const auto cell = [&](double v) { return has && std::isfinite(v) ? fmt::format("{:.6f}", v) : std::string("-"); };
+    fmt::print("{:>10} {:>12.6g} {:>14} {:>18} {:>10.3f} {:>9}  {}\n", method, dt, cell(te), cell(yr), 1e3 * cpu, res.steps,
                has ? "" : "(no event)");
   };
   auto reference = prep.options;
@@ -470,13 +529,15 @@ int run_timestep_study(const StudyOptions& o) {
 // The stationary circle with the drum locked (Thuvesen 1997, sec. 6.2, first manoeuvre): track forces,
 // stationary brake torque Mbs and engine torque Mm, the inputs of the brake-turn runs.
 int run_stationary(const std::string& scenario, const std::vector<std::string>& sets, const std::string& out_dir) {
+  require_planar(scenario, sets, "stationary");
   const auto prep = dynamics::prepare_run(scenario, sets);
+  if (!out_dir.empty()) check_output_folder(out_dir);
   if (prep.calibration.empty())
     throw ConfigError(scenario, "stationary_calibration", "the scenario has no stationary_calibration group");
   fmt::print("stationary circle, brake locked (U = {:.4f}): {}\n", prep.calibration_value("speed_ratio"), prep.scenario.name);
   nlohmann::json c = nlohmann::json::object();
   for (const auto& [k, v] : prep.calibration) {
-    fmt::print("  {:<30} {:>14.6g}\n", k, v);
+    fmt::print("  {:<30} {:>14}\n", k, std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("-"));
     c[k] = v;
   }
   c["status"] = prep.calibration_status;

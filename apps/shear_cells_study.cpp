@@ -5,11 +5,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "cli_common.hpp"
 #include "trackdyn/analysis/registry.hpp"
 #include "trackdyn/contact/shear_cells.hpp"
@@ -27,27 +29,48 @@ struct Options {
   bool plot = false;
 };
 
+// The transport formulation's states are integrated with at least 2000 RK4 steps per belt speed, more
+// when the states are stiff (contact::belt_speed_study). All belt speeds together may take this many
+// cell updates (steps x cells of one track; about 10 s).
+constexpr double kMaxCellSteps = 2e8;
+
 int run(const Options& o) {
-  const auto speeds = parse_values(o.belt_speeds, "--belt-speeds");
+  const auto speeds = parse_values(o.belt_speeds, "--belt-speeds", kDefaultMaxCases, "give fewer belt speeds", "belt speeds");
   for (double v : speeds)
     if (!(v > 0.0)) throw UsageError(fmt::format("option --belt-speeds: expected speeds > 0 m/s, got {:g}", v));
+  if (o.plot && o.out_dir.empty()) throw UsageError("--plot needs --out DIR");
   const auto prep = analysis::prepare_scenario(o.scenario, o.sets);
-  const dynamics::PlanarModel* planar = nullptr;
-  try {
-    planar = &dynamics::cell_map_model(*prep.model);
-  } catch (const ConfigError& e) {
-    throw e.with_file(o.scenario);
-  }
+  const auto* planar = dynamic_cast<const dynamics::PlanarModel*>(prep.model.get());
+  if (!planar)
+    throw ConfigError(o.scenario, "model",
+                      fmt::format("the classic-divergence study needs the planar model with contact.model: shear_cells, "
+                                  "this scenario's model is '{}'",
+                                  prep.model->name()));
   const auto& m = planar->vehicle();
+  if (!dynamic_cast<const contact::ShearCellsContact*>(m.contact.get()))
+    throw ConfigError(o.scenario, "contact.model",
+                      fmt::format("the classic-divergence study needs contact.model: shear_cells, this scenario's "
+                                  "contact model is '{}'",
+                                  m.contact->name()));
   const auto& c = dynamic_cast<const contact::ShearCellsContact&>(*m.contact);
   contact::ShearCellsParams p = c.params();
   p.formulation = contact::ShearFormulation::Transport;
   const contact::ShearCellsContact transport(c.geometry(), c.layout(), p);
   // One track's static share of the weight (level ground), at the CoG position.
   const contact::TrackLoad load{0.5 * m.mass_kg * m.gravity_mps2 * std::cos(m.slope_rad), m.cog_x_m, 0.0};
-  std::unique_ptr<OutputDir> out;
-  if (!o.out_dir.empty()) out = std::make_unique<OutputDir>(o.out_dir);
-  else if (o.plot) throw UsageError("--plot needs --out DIR");
+  // The work, estimated before it starts (as belt_speed_study chooses its steps).
+  double steps = 0.0;
+  for (double vt : speeds) {
+    const double rate = transport.stiffness_rate({vt - o.slide_speed_mps, 0.0, 0.0, vt});
+    steps += std::max(2000.0, std::ceil(4.0 * rate * o.duration_s));
+  }
+  const double cells = static_cast<double>(transport.cell_count());
+  if (!(steps * cells <= kMaxCellSteps))
+    throw UsageError(fmt::format("options --time {:g} s, --slide-speed {:g} m/s: the transport formulation needs about {} "
+                                 "integration steps of {:g} cells over these belt speeds, above the limit of {:g} cell "
+                                 "updates: use a shorter --time, a lower --slide-speed or lower --belt-speeds",
+                                 o.duration_s, o.slide_speed_mps, count_text(steps), cells, kMaxCellSteps));
+  if (!o.out_dir.empty()) check_output_folder(o.out_dir);
   const auto rows = contact::belt_speed_study(transport, load, o.slide_speed_mps, o.duration_s, speeds);
   const double muW = c.geometry().mu_longitudinal * load.normal_load_N;
   fmt::print("classic vs transport shear formulation, one track, load {:.0f} N, K = {:g} m, sliding {:g} m/s for {:g} s\n",
@@ -65,8 +88,9 @@ int run(const Options& o) {
                        r.contact_time_s, r.slid_distance_m, r.classic_shear_m, r.transport_shear_m, r.classic_force_N,
                        r.transport_force_N, r.steady_force_N, r.classic_stiffness_Nspm, r.transport_stiffness_Nspm, muW);
   }
-  if (out) {
-    out->write("classic_divergence.csv", csv);
+  if (!o.out_dir.empty()) {  // the folder is made once everything has been computed
+    const OutputDir out(o.out_dir);
+    out.write("classic_divergence.csv", csv);
     if (o.plot && run_plot("classic_divergence", {o.out_dir}) != 0) return kPlotFailed;
   }
   return kOk;
@@ -82,8 +106,9 @@ void add_shear_cells_study(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", o->scenario, "scenario YAML with contact.model: shear_cells (vehicle, K, grid)")->required();
   cmd->add_option("--belt-speeds", o->belt_speeds, "belt speeds in m/s (list; > 0)");
   cmd->add_option("--slide-speed", o->slide_speed_mps, "longitudinal sliding speed of the track over the ground, m/s")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--time", o->duration_s, "how long the track has been sliding, s")->check(CLI::PositiveNumber);
+      ->check(finite_number(0.0, 1000.0, true, "m/s"));
+  cmd->add_option("--time", o->duration_s, "how long the track has been sliding, s")
+      ->check(finite_number(0.0, 1e6, true, "s"));
   cmd->add_option("--set", o->sets, "override a scenario parameter");
   cmd->add_option("--out", o->out_dir, "write classic_divergence.csv here");
   cmd->add_flag("--plot", o->plot, "also write classic_divergence.png (needs --out)");

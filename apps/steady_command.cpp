@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.hpp"
 #include "cli_common.hpp"
 #include "provenance.hpp"
 #include "trackdyn/io/json.hpp"
@@ -27,6 +28,7 @@ struct SteadyOptions {
   std::vector<std::string> sets;
   bool plot = false, quiet = false;
   bool out_given = false;  // --out was on the command line (an empty value is an error)
+  bool steer_given = false, radius_given = false;  // --steer-ratio / --radius were (an empty value is an error)
   std::size_t max_cases = kDefaultMaxCases;
 };
 
@@ -145,11 +147,25 @@ void report(const std::vector<schema::Warning>& warnings) {
 int run_steady(const SteadyOptions& o) {
   // Everything is read and validated before any file is written.
   if (o.out_given && o.out_dir.empty()) throw UsageError("--out: expected a folder name, got an empty string");
+  if (o.steer_given && o.steer_ratio.empty())
+    throw UsageError("--steer-ratio: expected N, N1,N2,... or FROM:TO:STEP, got an empty string");
+  if (o.radius_given && o.radius.empty())
+    throw UsageError("--radius: expected R, R1,R2,... or FROM:TO:STEP (m), got an empty string");
+  if (o.accel && o.power_kW)
+    throw UsageError("give at most one of --accel and --power-kW: with --power-kW the acceleration is the one that "
+                     "power supports (solved, not given)");
   std::vector<std::string> vehicle_sets, terrain_sets;
   for (const auto& s : o.sets) {
     if (s.rfind("vehicle.", 0) == 0) vehicle_sets.push_back(s.substr(8));
     else if (s.rfind("terrain.", 0) == 0) terrain_sets.push_back(s.substr(8));
     else throw UsageError(fmt::format("--set {}: expected vehicle.<field>=value or terrain.<field>=value", s));
+  }
+  for (const auto& kv : terrain_sets) {  // the same value twice: which one wins would be a silent choice
+    if (o.mu && kv.rfind("friction_coefficient=", 0) == 0)
+      throw UsageError("give the friction coefficient once: --mu or --set terrain.friction_coefficient=..., not both");
+    if (o.srr && kv.rfind("specific_rolling_resistance=", 0) == 0)
+      throw UsageError("give the specific rolling resistance once: --srr or --set "
+                       "terrain.specific_rolling_resistance=..., not both");
   }
   const Vehicle vehicle = load_vehicle(o.vehicle_file, vehicle_sets);
   if (!vehicle_sets.empty()) {  // values changed by --set (the file's own are checked on reading)
@@ -208,6 +224,7 @@ int run_steady(const SteadyOptions& o) {
     throw ConfigError(in_terrain ? (o.terrain_file.empty() ? "command line (--mu/--set)" : o.terrain_file) : o.vehicle_file,
                       e.field(), e.problem());
   }
+  if (!o.out_dir.empty()) check_output_folder(o.out_dir);  // before the work, not after it
   std::vector<steady::SteadyResult> results;
   try {
     results = model->solve_batch(cases);
@@ -272,22 +289,29 @@ void add_steady_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("steady", "steady-state low-speed skid steer (Merritt/Steeds, RMCS): radius, torques, power");
   cmd->add_option("vehicle", o->vehicle_file, "vehicle YAML file")->required();
   cmd->add_option("--terrain", o->terrain_file, "terrain YAML file (default: hard ground, mu = 0.8)");
-  cmd->add_option("--mu", o->mu, "override the friction coefficient");
-  cmd->add_option("--srr", o->srr, "override the specific rolling resistance (-)");
-  cmd->add_option("--steer-ratio,-n", o->steer_ratio, "steer ratio(s): N, N1,N2,... or FROM:TO:STEP");
-  cmd->add_option("--radius,-R", o->radius, "radius of turn(s) in m (list or FROM:TO:STEP) instead of steer ratios");
-  cmd->add_option("--speed", o->speed, "vehicle speed in m/s (default 1)");
+  cmd->add_option("--mu", o->mu, "override the friction coefficient")->check(finite_number());
+  cmd->add_option("--srr", o->srr, "override the specific rolling resistance (-)")->check(finite_number());
+  auto* steer_opt = cmd->add_option("--steer-ratio,-n", o->steer_ratio, "steer ratio(s): N, N1,N2,... or FROM:TO:STEP");
+  auto* radius_opt =
+      cmd->add_option("--radius,-R", o->radius, "radius of turn(s) in m (list or FROM:TO:STEP) instead of steer ratios");
+  cmd->add_option("--speed", o->speed, "vehicle speed in m/s (default 1)")->check(finite_number(-kNoLimit, kNoLimit, false, "m/s"));
   cmd->add_option("--gradient", o->gradient, "slope: 5% or 3deg (uphill +)");
-  cmd->add_option("--accel", o->accel, "longitudinal acceleration in m/s^2");
-  cmd->add_option("--power-kW", o->power_kW, "prescribed sprocket power in kW: solve the acceleration it supports");
+  cmd->add_option("--accel", o->accel, "longitudinal acceleration in m/s^2 (not with --power-kW)")
+      ->check(finite_number(-kNoLimit, kNoLimit, false, "m/s^2"));
+  cmd->add_option("--power-kW", o->power_kW,
+                  "prescribed sprocket power in kW: solve the acceleration it supports (not with --accel)")
+      ->check(finite_number(-kNoLimit, kNoLimit, false, "kW"));
   cmd->add_option("--set", o->sets, "override a parameter: vehicle.<path>=value or terrain.<path>=value");
   auto* out_opt = cmd->add_option("--out", o->out_dir, "write steady.csv and steady.json to this folder");
   cmd->add_option("--max-cases", o->max_cases,
-                  fmt::format("refuse sweeps of more cases than this (default {})", kDefaultMaxCases));
+                  fmt::format("refuse sweeps of more cases than this (default {})", kDefaultMaxCases))
+      ->check(whole_number(1));
   cmd->add_flag("--plot", o->plot, "also write PNG plots (needs --out)");
   cmd->add_flag("--quiet,-q", o->quiet, "no table on stdout");
-  cmd->callback([o, out_opt, &exit_code] {
+  cmd->callback([o, out_opt, steer_opt, radius_opt, &exit_code] {
     o->out_given = out_opt->count() > 0;
+    o->steer_given = steer_opt->count() > 0;
+    o->radius_given = radius_opt->count() > 0;
     exit_code = run_steady(*o);
   });
 }

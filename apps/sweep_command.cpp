@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "cli_checks.hpp"
 #include "cli_common.hpp"
 #include "process_group.hpp"
 #include "provenance.hpp"
@@ -98,6 +99,7 @@ int run_sweep_command(const SweepOptions& o) {
   try {
     if (o.plot && o.out_dir.empty()) throw UsageError("--plot needs --out DIR");
     plan = analysis::plan_sweep(o.study, o.sets, o.max_cases);
+    if (world.root() && !o.out_dir.empty()) check_output_folder(o.out_dir);  // before the work, not after it
   } catch (...) {
     error = std::current_exception();
   }
@@ -243,11 +245,11 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
                "under mpirun (built with MPI) the cases are split across the ranks");
   cmd->add_option("study", o->study, "study YAML file (trackdyn schema study)")->required();
   cmd->add_option("--threads", o->threads, "threads per process (default: every core; under mpirun: 1 per rank)")
-      ->check(CLI::Range(1, 4096));
+      ->check(whole_number(1, 4096));
   cmd->add_option("--out", o->out_dir, "write sweep.csv and sweep.json to this folder");
   cmd->add_option("--set", o->sets, "override a scenario parameter in every case, e.g. load_transfer=quasi_static");
   cmd->add_option("--max-cases", o->max_cases, "refuse a study with more cases than this (default: the study's max_cases)")
-      ->check(CLI::Range(1LL, 1000000000LL));
+      ->check(whole_number(1, 1000000000LL));
   cmd->add_flag("--plot", o->plot, "also write PNG summary plots (needs --out)");
   cmd->add_flag("--quiet,-q", o->quiet, "no summary line, no progress");
   cmd->callback([o, &exit_code] { exit_code = run_sweep_command(*o); });

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "cli_checks.hpp"
 #include "cli_common.hpp"
 #include "provenance.hpp"
 #include "run_command.hpp"
@@ -83,7 +84,8 @@ int trackdyn::cli::run_cli(int argc, char** argv) {
                         "treat warnings (values outside their plausible range) as errors (exit 2)");
   app.add_option_function<std::size_t>(
       "--max-yaml-bytes", [&policy](std::size_t n) { policy.max_file_bytes = n; },
-      fmt::format("refuse YAML files larger than this (default {} = 1 MiB)", trackdyn::io::kDefaultMaxYamlBytes));
+      fmt::format("refuse YAML files larger than this many bytes (default {} = 1 MiB)", trackdyn::io::kDefaultMaxYamlBytes))
+      ->check(whole_number(1));
   // Checks CLI11 does not make the way we want: an unknown command, an empty --out.
   std::vector<std::string> names;
   for (const auto* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());

@@ -170,6 +170,7 @@ static void BM_BrakeTurn10sRun(benchmark::State& state) {
     state.SkipWithError("no temporary file");
     return;
   }
+  if (f) std::setvbuf(f, nullptr, _IONBF, 0);  // as the CLI: one write(2) per chunk
   io::OutputCsv table(*prep.model, kept);
   for (auto _ : state) {
     if (f) std::rewind(f);

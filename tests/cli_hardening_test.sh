@@ -156,6 +156,67 @@ check "sweep of 10^7 cases refused fast" run 2 steady "$veh" --steer-ratio 1.1:1
 check "case limit settable" run 2 steady "$veh" -n 1.5:2:0.1 --max-cases 3
 check "case limit settable message" contains "$err" "gives 6 cases, above the limit of 3"
 
+# ---- option values: never NaN, never a wrapped negative; limits printed readably ----
+check "--max-csv-bytes nan exit 2" run 2 run "$bt" --max-csv-bytes nan --set duration_s=0.01 --out "$work/o_csvnan"
+check "--max-csv-bytes nan named" contains "$err" "--max-csv-bytes: expected a finite number in (0, 1e+15] bytes, got 'nan'"
+check "--max-csv-bytes nan writes nothing" empty_dir "$work/o_csvnan"
+check "--max-csv-bytes 0 exit 2" run 2 run "$bt" --max-csv-bytes 0 --set duration_s=0.01
+check "--max-csv-bytes 0 readable bound" contains "$err" "in (0, 1e+15] bytes, got '0'"
+check "--max-csv-bytes 0 no DBL_MAX" lacks "$err" "1797693"
+for opt in --mu --srr --speed --accel --power-kW; do
+  check "steady $opt nan exit 2" run 2 steady "$veh" -n 2 "$opt" nan --out "$work/o_nan"
+  check "steady $opt nan named" contains "$err" "$opt: expected a finite number"
+  check "steady $opt nan: no warning printing nan" lacks "$err" "value nan"
+done
+check "steady --speed inf exit 2" run 2 steady "$veh" -n 2 --speed inf --out "$work/o_nan"
+check "steady --speed inf: no warning printing inf" lacks "$err" "value inf"
+check "steady nan/inf write nothing" empty_dir "$work/o_nan"
+check "--max-yaml-bytes -1 exit 2" run 2 --max-yaml-bytes -1 steady "$veh" -n 2 --out "$work/o_yamlneg"
+check "--max-yaml-bytes -1 named" contains "$err" "--max-yaml-bytes: expected an integer >= 1, got '-1'"
+check "--max-yaml-bytes -1 writes nothing" empty_dir "$work/o_yamlneg"
+check "--max-yaml-bytes -1 after the command" run 2 steady "$veh" -n 2 --max-yaml-bytes -1
+check "steady --max-cases -1 exit 2" run 2 steady "$veh" -n 2 --max-cases -1
+check "steady --max-cases -1 named" contains "$err" "--max-cases: expected an integer >= 1, got '-1'"
+check "-n 1.5:2:1e-300 exit 2" run 2 steady "$veh" -n 1.5:2:1e-300
+check "-n 1.5:2:1e-300 count in 3 digits" contains "$err" "'1.5:2:1e-300' gives 5e+299 cases, above the limit of 100000"
+check "-n '' exit 2" run 2 steady "$veh" -n "" --out "$work/o_empty_n"
+check "-n '' says empty" contains "$err" "--steer-ratio: expected N, N1,N2,... or FROM:TO:STEP, got an empty string"
+check "-n '' writes nothing" empty_dir "$work/o_empty_n"
+check "-R '' says empty" run 2 steady "$veh" -R ""
+check "-R '' message" contains "$err" "--radius: expected R, R1,R2,... or FROM:TO:STEP (m), got an empty string"
+# Options that contradict each other are refused, not one of them silently ignored.
+check "--accel with --power-kW exit 2" run 2 steady "$veh" -n 2 --power-kW 50 --accel 1 --out "$work/o_accpow"
+check "--accel with --power-kW named" contains "$err" "give at most one of --accel and --power-kW"
+check "--accel with --power-kW writes nothing" empty_dir "$work/o_accpow"
+check "--power-kW alone ok" run 0 steady "$veh" -n 2 --power-kW 50
+check "--mu with --set friction exit 2" run 2 steady "$veh" -n 2 --mu 0.5 --set terrain.friction_coefficient=0.6
+check "--mu with --set friction named" contains "$err" "--mu or --set terrain.friction_coefficient=..., not both"
+check "--srr with --set srr exit 2" run 2 steady "$veh" -n 2 --srr 0.05 --set terrain.specific_rolling_resistance=0.06
+check "--srr with --set srr named" contains "$err" "--srr or --set terrain.specific_rolling_resistance=..., not both"
+
+# ---- an output folder that cannot be written: exit 2 "cannot write DIR: reason", before any work ----
+if [ -d /proc/self ]; then  # nobody, not even root, may create files there
+  check "steady unwritable --out exit 2" run 2 steady "$veh" -n 2 --out /proc/self
+  check "steady unwritable named" contains "$err" "trackdyn: error: cannot write /proc/self: "
+  check "steady unwritable: checked before the work" test -z "$out"
+  check "run unwritable --out exit 2" run 2 run "$bt" --set duration_s=0.01 --out /proc/self/trackdyn_out
+  check "run unwritable named" contains "$err" "trackdyn: error: cannot write /proc/self/trackdyn_out: "
+  check "run unwritable: no internal file name" lacks "$err" ".tmp"
+  check "stationary unwritable --out exit 2" run 2 stationary "$bt" --out /proc/self
+  check "stationary unwritable named" contains "$err" "trackdyn: error: cannot write /proc/self: "
+  check "stationary unwritable: checked before printing" test -z "$out"
+  check "study timestep unwritable --out exit 2" run 2 study timestep "$bt" --steps 0.01 --out /proc/self
+  check "study timestep unwritable named" contains "$err" "trackdyn: error: cannot write /proc/self: "
+  check "study timestep unwritable: before the runs" test -z "$out"
+fi
+: >"$work/a_file"
+check "--out under a file exit 2" run 2 steady "$veh" -n 2 --out "$work/a_file/sub"
+check "--out under a file named" contains "$err" "cannot write $work/a_file/sub: $work/a_file is a file, not a folder"
+check "--out is a file exit 2" run 2 run "$bt" --set duration_s=0.01 --out "$work/a_file"
+check "--out is a file named" contains "$err" "cannot write $work/a_file: it is a file, not a folder"
+check "--out probe leaves nothing" run 2 steady "$veh" -n 0.9 --out "$work/o_probe/a/b"
+check "--out probe leaves no folder" empty_dir "$work/o_probe"
+
 # ---- an interrupted write leaves no temporary file ----
 leftovers=0
 for delay in 0.3 0.6 1.0 1.5 2.5; do

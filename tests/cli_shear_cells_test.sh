@@ -5,18 +5,7 @@
 set -u
 bin="$1"; src="$2"; scen="$src/examples/scenarios"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
-pass=0; fail=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
-}
-run() {  # run EXPECTED_EXIT ARGS... ; sets $out $err $rc
-  local expect="$1"; shift
-  "$bin" "$@" >"$work/out" 2>"$work/err"; rc=$?
-  out="$(cat "$work/out")"; err="$(cat "$work/err")"
-  [ "$rc" -eq "$expect" ] || { echo "  '$*' exited $rc, expected $expect; stderr: $err"; return 1; }
-}
-contains() { case "$1" in *"$2"*) return 0 ;; *) echo "  expected '$2' in: $1"; return 1 ;; esac; }
+. "$(dirname "$0")/cli_lib.sh"  # check, run, contains, lacks
 absent() { [ ! -e "$1" ] || { echo "  $1 exists: $(ls "$1")"; return 1; }; }
 
 steer="$scen/shear_cells_step_steer_10mps.yaml"
@@ -41,6 +30,19 @@ check "ride writes nothing" absent "$work/ride"
 check "no --out" run 2 run "$steer" --cell-maps 1
 check "several scenarios checked first" run 2 run "$steer" "$scen/brake_turn_kb1.3.yaml" --out "$work/multi" --cell-maps 1
 check "multi writes nothing" absent "$work/multi"
+# The cell maps count in the --max-csv-bytes guard (before any output); their time count has its own
+# limit, whose message names what run offers (run has no --max-cases).
+check "cell maps over the byte guard" run 2 run "$steer" --set contact.shear_cells.cells_along=16 \
+  --set contact.shear_cells.cells_across=16 --set duration_s=0.2 --cell-maps 0:0.2:0.02 --max-csv-bytes 1000000 --out "$work/big"
+check "byte guard counts the maps" contains "$err" "--cell-maps 0:0.2:0.02 gives 11 maps of 9216 cells each, about 12.2 MB of CSV"
+check "byte guard names the limit" contains "$err" "more than --max-csv-bytes = 1 MB"
+check "byte guard writes nothing" absent "$work/big"
+check "maps within the guard" run 0 run "$steer" --set duration_s=0.2 --cell-maps 0:0.2:0.1 --max-csv-bytes 1000000 --out "$work/small" -q
+check "maps within the guard written" test -s "$work/small/cells_t0.2.csv"
+check "too many map times" run 2 run "$steer" --cell-maps 0:10:1e-6 --out "$work/many"
+check "map time limit" contains "$err" "'0:10:1e-6' gives 10000001 map times, above the limit of 100000 (one cells_t<T>.csv each: use a larger STEP)"
+check "no --max-cases for run" lacks "$err" "--max-cases"
+check "too many writes nothing" absent "$work/many"
 check "columns" run 0 columns "$steer" --cell-maps
 check "columns table" contains "$out" '| `jx_m` | m |'
 
@@ -51,6 +53,26 @@ check "divergence bad speed writes nothing" absent "$work/cd0"
 check "divergence not shear_cells" run 2 study classic-divergence "$scen/brake_turn_kb1.3.yaml" --out "$work/cd1"
 check "divergence names file" contains "$err" "brake_turn_kb1.3.yaml"
 check "divergence not shear_cells writes nothing" absent "$work/cd1"
+check "divergence names the study" contains "$err" "field 'contact.model': the classic-divergence study needs contact.model: shear_cells, this scenario's contact model is 'track_module'"
+check "divergence not about cell maps" lacks "$err" "cell maps"
+check "divergence ride model" run 2 study classic-divergence "$scen/ride_grade_e_sandy_loam_60kmh.yaml" --out "$work/cd2"
+check "divergence ride named" contains "$err" "field 'model': the classic-divergence study needs the planar model with contact.model: shear_cells, this scenario's model is 'ride'"
+check "divergence ride writes nothing" absent "$work/cd2"
+# --time and --slide-speed: finite, in range, named; the work estimated before any output.
+m113="$scen/m113_steady_turn.yaml"
+for opt in "--time 1e308:(0, 1e+06] s" "--time 0:(0, 1e+06] s" "--slide-speed 1e308:(0, 1000] m/s" "--slide-speed nan:(0, 1000] m/s"; do
+  args="${opt%%:*}"; range="${opt#*:}"
+  # shellcheck disable=SC2086  # "--time 1e308": option and value
+  check "divergence $args exit 2" run 2 study classic-divergence "$m113" $args --out "$work/cd3"
+  check "divergence $args named" contains "$err" "${args%% *}: expected a finite number in $range, got '${args#* }'"
+  check "divergence $args writes nothing" absent "$work/cd3"
+done
+check "divergence too much work" run 2 study classic-divergence "$m113" --time 1e5 --out "$work/cd4"
+check "divergence work named" contains "$err" "options --time 100000 s, --slide-speed 0.001 m/s: the transport formulation needs about"
+check "divergence work remedy" contains "$err" "use a shorter --time"
+check "divergence work writes nothing" absent "$work/cd4"
+check "divergence too many speeds" run 2 study classic-divergence "$m113" --belt-speeds 1:2:1e-7
+check "divergence speeds limit" contains "$err" "gives 10000001 belt speeds, above the limit of 100000 (give fewer belt speeds)"
 
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   check "cell map plots" run 0 run "$steer" --out "$work/mapsp" --cell-maps 2,4 --plot -q

@@ -130,6 +130,22 @@ check "run beyond the friction limit" run 3 run "$scen/brake_turn_kb1.3.yaml" --
 check "run says why" contains "$out" "beyond the friction limit"
 check "timestep study" run 0 study timestep "$scen/brake_turn_kb1.3.yaml" --steps 0.01,0.003 --out "$work/ts"
 check "timestep csv" test "$(wc -l <"$work/ts/timestep_study.csv")" -eq 4
+# A run without a drive event: "-" in the table (the CSV cell stays empty), never "nan".
+check "timestep study without an event" run 0 study timestep "$scen/shear_cells_step_steer_10mps.yaml" --steps 0.01 \
+  --set duration_s=0.05 --out "$work/ts_none"
+check "no event shown as -" contains "$out" "0.01              -                  -"
+check "no event: no nan in the table" lacks "$out" "nan"
+check "no event: empty CSV cells" contains "$(cat "$work/ts_none/timestep_study.csv")" "fixed_rk4,0.01,,,"
+# stationary and study timestep need a planar scenario: another model is named, not a missing field.
+ride="$scen/ride_grade_e_sandy_loam_60kmh.yaml"
+check "stationary on a ride scenario exit 2" run 2 stationary "$ride" --out "$work/st_ride"
+check "stationary names the model" contains "$err" "ride_grade_e_sandy_loam_60kmh.yaml: field 'model': \`trackdyn stationary\` needs a scenario of the planar model (model: planar), this scenario's model is 'ride'"
+check "stationary: not a missing terrain" lacks "$err" "missing required field"
+check "stationary on ride writes nothing" empty_dir "$work/st_ride"
+check "timestep on a ride scenario exit 2" run 2 study timestep "$ride" --out "$work/ts_ride"
+check "timestep names the model" contains "$err" "field 'model': \`trackdyn study timestep\` needs a scenario of the planar model (model: planar), this scenario's model is 'ride'"
+check "timestep: not a missing terrain" lacks "$err" "missing required field"
+check "timestep on ride writes nothing" empty_dir "$work/ts_ride"
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   check "run plots" run 0 run "$scen/brake_turn_kb1.3.yaml" "$scen/brake_turn_kb1.5.yaml" --out "$work/cmp" --plot -q
   for png in brake_turn_kb1.3/trajectory brake_turn_kb1.3/yaw_rate brake_turn_kb1.3/forces brake_turn_kb1.5/drive \
