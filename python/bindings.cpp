@@ -62,7 +62,7 @@ py::dict named(const sim::Model& m, const std::vector<double>& x) {
 py::dict verdict_dict(const sim::Verdict& v) {
   return py::dict(py::arg("unstable") = v.unstable, py::arg("since_s") = none_if_negative(v.since_s),
                   py::arg("reason") = v.reason, py::arg("indicator") = v.indicator,
-                  py::arg("indicator_max") = v.indicator_max);
+                  py::arg("indicator_max") = v.indicator_max, py::arg("terminal") = v.terminal);
 }
 
 py::list events_list(const sim::Model& m, const std::vector<sim::Event>& events) {
@@ -505,7 +505,8 @@ PYBIND11_MODULE(_trackdyn, m) {
                              "'integrator_failed'.")
       .def_property_readonly("message", &PySimulator::message, "Why the run failed or is unstable ('' otherwise).")
       .def_property_readonly("verdict", &PySimulator::verdict,
-                             "{unstable, since_s (s, None if never), reason, indicator, indicator_max}.")
+                             "{unstable, since_s (s, None if never), reason, indicator, indicator_max, terminal (the run ended there: "
+                             "the vehicle tips over)}.")
       .def_property_readonly("events", &PySimulator::events, "Events so far: [{t_s, what, mode, state}].")
       .def_property_readonly("stats", &PySimulator::stats, "Integrator work: {steps, rejected_steps, rhs_evaluations}.")
       .def_property_readonly("duration_s", [](const PySimulator& s) { return s.prepared().setup.duration_s; },

@@ -197,6 +197,79 @@ TEST(Transient, RollingResistanceSlowsACoastingVehicleAndDissipatesItsWork) {
   EXPECT_NEAR((e_first - e_prev) / work, 1.0, 0.02);
 }
 
+// Tip-over is a terminal verdict at the static limit of the quasi-static load transfer. A turn whose
+// speed rises slowly (a_y ~ V^2/R grows, a_x stays small) on ground grippy enough (mu g > g B/(2h)):
+// the inner track unloads when m h a_y = N B/2, i.e. at a_y = g B/(2h). The run ends there, as an
+// unstable status, instead of going on with one track floating (before: "completed", or minutes of
+// steps against an inconsistent load distribution).
+TEST(Transient, TipOverInATurnEndsTheRunAtTheStaticLimit) {
+  Vehicle v = go_vehicle();
+  v.cog.height_m = 1.2;  // B/(2h) = 0.67 < mu = 0.8: it tips before it slides
+  const auto m = model(v, go_terrain(), {}, LoadTransfer::QuasiStatic);
+  const auto d = speeds(driveline::Schedule::ramp(0.0, 20.0, 1.25, 6.0), driveline::Schedule::ramp(0.0, 20.0, 1.25, 9.0));
+  auto o = options(20.0, 1.25, 0.01);
+  o.stability.max_side_slip_deg = 80.0;  // the verdict looked for here is the tip-over
+  double ay_last = 0.0;
+  const auto r = simulate(m, d, o, [&](const Sample& s) { ay_last = s.eval.ay_mps2; });
+  ASSERT_EQ(r.status, SimStatus::Unstable) << r.message;
+  EXPECT_NE(r.message.find("left track lifted off"), std::string::npos) << r.message;  // the inner one
+  EXPECT_NE(r.message.find("tips over"), std::string::npos) << r.message;
+  EXPECT_LT(r.t_end, 19.0);
+  EXPECT_NEAR(r.unstable_since_s, r.t_end, 1e-12);
+  const double limit = m.gravity_mps2 * m.gauge_m / (2.0 * m.cog_height_m);
+  EXPECT_NEAR(std::abs(ay_last) / limit, 1.0, 0.03) << ay_last << " m/s^2 at the last sample, limit " << limit;
+  // The same turn with the CoG at 0.5 m stays on both tracks to the end.
+  v.cog.height_m = 0.5;
+  const auto low = simulate(model(v, go_terrain(), {}, LoadTransfer::QuasiStatic), d, o);
+  EXPECT_EQ(low.message.find("tips over"), std::string::npos) << low.message;
+  EXPECT_DOUBLE_EQ(low.t_end, 20.0);
+}
+
+// Parked across a side slope (belts held): the uphill track unloads once tan(theta) > (B/2)/h, before
+// the vehicle slides (tan(theta) < mu here). 25 deg stays, 35 deg tips at once.
+TEST(Transient, ParkedAcrossASideSlopeTipsPastTheStaticTipAngle) {
+  Vehicle v = go_vehicle();
+  v.cog.height_m = 1.5;
+  const double tip_angle_deg = std::atan2(0.5 * v.track.gauge_m, 1.5) * 180.0 / std::numbers::pi;
+  ASSERT_GT(tip_angle_deg, 25.0);
+  ASSERT_LT(tip_angle_deg, 35.0);
+  for (const double angle : {25.0, 35.0}) {
+    const auto m = model(v, go_terrain(), {angle, 90.0}, LoadTransfer::QuasiStatic);  // ascent to the left
+    const auto r = simulate(m, speeds(0.0, 0.0), options(2.0, 0.0, 0.1));
+    if (angle < tip_angle_deg) {
+      EXPECT_EQ(r.status, SimStatus::Completed) << angle << ": " << r.message;
+      EXPECT_DOUBLE_EQ(r.t_end, 2.0);
+    } else {
+      ASSERT_EQ(r.status, SimStatus::Unstable) << angle;
+      EXPECT_NE(r.message.find("left track lifted off"), std::string::npos) << r.message;  // the uphill one
+      EXPECT_LT(r.t_end, 0.1);
+    }
+  }
+}
+
+// With the spring-damper suspension the verdict is the hull angle past the static tip angle (the CoG
+// over the end road wheel); a tall vehicle braking one track hard pitches over within a fraction of a
+// second, and the run ends there.
+TEST(Transient, SuspendedHullPastItsTipAngleEndsTheRun) {
+  auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml", {"load_transfer=suspension", "vehicle.cog.height_m=5"});
+  run.options.output_interval_s = 0.0;
+  const auto r = simulate(run.model, *run.drive, run.options);
+  ASSERT_EQ(r.status, SimStatus::Unstable) << r.message;
+  EXPECT_NE(r.message.find("past the static tip angle"), std::string::npos) << r.message;
+  EXPECT_LT(r.t_end, run.options.duration_s);
+  EXPECT_LT(r.rhs_evaluations, 20000);
+  // Quasi-static: with a 5 m CoG the load transfer has no consistent solution within 0.02 s of the
+  // turn's start; the run ends there with that verdict (before: 91 000 steps for 1.2 s against an
+  // inconsistent load distribution, then "completed").
+  auto qs = prepare_run(kScenarios + "brake_turn_kb1.3.yaml", {"load_transfer=quasi_static", "vehicle.cog.height_m=5"});
+  qs.options.output_interval_s = 0.0;
+  const auto rq = simulate(qs.model, *qs.drive, qs.options);
+  ASSERT_EQ(rq.status, SimStatus::Unstable) << rq.message;
+  EXPECT_NE(rq.message.find("no consistent load distribution"), std::string::npos) << rq.message;
+  EXPECT_LT(rq.t_end, 0.1);
+  EXPECT_LT(rq.rhs_evaluations, 20000);
+}
+
 TEST(Transient, SteadyStateRadiusMatchesTheSteadyStateAnalysis) {
   // Many road wheels, uniform load (CoG central, no load transfer), isotropic mu, low speed: the
   // transient model's steady radius must match the RMCS analysis within 1 %.

@@ -65,6 +65,9 @@ struct PlanarData final : sim::ModelData {
   std::vector<double> dx;
   LastForces last;
   SideSlipMemo side_slip_deg;
+  // Set by derivatives() when an evaluation found a track without load (possibly at a trial state):
+  // only a hint that monitor() should look at the accepted state, never a result.
+  bool lift_hint = false;
 };
 }  // namespace
 
@@ -209,7 +212,9 @@ HullEvaluation PlanarModel::evaluate(double t, std::span<const double> x, int mo
 void PlanarModel::derivatives(double t, std::span<const double> x, int mode, sim::ModelData& data,
                               std::span<double> dy) const {
   const HullEvaluation e = evaluate(t, x, mode, data.inputs, dy, nullptr, nullptr);
-  static_cast<PlanarData&>(data).last.store(t, x, mode, data.inputs, drive_forces(e));
+  auto& d = static_cast<PlanarData&>(data);
+  d.last.store(t, x, mode, data.inputs, drive_forces(e));
+  if (e.track_unloaded || e.load_centre_outside || !e.load_transfer_converged) d.lift_hint = true;
   const double c = std::cos(x[2]), s = std::sin(x[2]);
   dy[0] = x[3] * c - x[4] * s;
   dy[1] = x[3] * s + x[4] * c;
@@ -328,8 +333,87 @@ void PlanarModel::selected_outputs(double t, std::span<const double> x, int mode
     outputs(t, x, mode, data, y);
 }
 
-void PlanarModel::monitor(double t, std::span<const double> x, int, sim::ModelData& data, sim::Verdict& v) const {
+// Tip-over at the accepted state (x at t), "" if none. The planar model has no kinematics for a hull
+// rolling or pitching over a track or road wheel, so a tip-over is a terminal verdict:
+//  - quasi-static load transfer: no load distribution balances the hull any more: a track's load
+//    reached zero (roll over the other track) or the load centre would lie ahead of the front or
+//    behind the rear road wheel (pitch over it);
+//  - spring-damper suspension: the roll or pitch angle has carried the CoG over the outer track or the
+//    end road wheel (the static tip angle; the springs can no longer bring it back).
+std::string PlanarModel::tip_over(double t, std::span<const double> x, int mode, sim::ModelData& data) const {
+  auto& d = static_cast<PlanarData&>(data);
+  const double h = m_.cog_height_m;
+  const double x_front = m_.track.wheel_x_m.back() - m_.cog_x_m, x_rear = m_.cog_x_m - m_.track.wheel_x_m.front();
+  if (m_.load_transfer == LoadTransfer::Suspension) {
+    if (!(h > 0.0)) return {};
+    const HullState s = hull_state(x);
+    const double roll_limit = std::atan2(0.5 * m_.gauge_m - std::abs(m_.cog_y_m), h);
+    const double pitch_limit = std::atan2(std::min(x_front, x_rear), h);
+    if (std::abs(s.roll_rad) > roll_limit)
+      return fmt::format("the hull rolled {:.1f} deg at t = {:.3f} s, past the static tip angle {:.1f} deg (the CoG over "
+                         "the outer track): the vehicle tips over, which the planar model cannot follow; the run ends "
+                         "there",
+                         s.roll_rad * kRadToDeg, t, roll_limit * kRadToDeg);
+    if (std::abs(s.pitch_rad) > pitch_limit)
+      return fmt::format("the hull pitched {:.1f} deg at t = {:.3f} s, past the static tip angle {:.1f} deg (the CoG over "
+                         "the end road wheel): the vehicle tips over, which the planar model cannot follow; the run "
+                         "ends there",
+                         s.pitch_rad * kRadToDeg, t, pitch_limit * kRadToDeg);
+    return {};
+  }
+  if (!d.lift_hint) return {};  // no evaluation since the last check found a track unloaded or a centre outside
+  d.lift_hint = false;
+  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr);
+  // A lift-off is reported when the loads agree with it: the passes converged, or the final
+  // accelerations call for (within 2 % of the weight, as passes alternating at the lift-off do) no
+  // load on that track as well. Otherwise the load transfer jumped to one track without a consistent
+  // solution (reported below as such).
+  const double n_total = e.load_left_N + e.load_right_N, free = e.load_left_unclamped_N;
+  const bool consistent = e.load_transfer_converged || free <= 0.02 * n_total || free >= 0.98 * n_total;
+  if ((e.track_unloaded || e.at_lift_off) && consistent) {
+    const std::string limit =
+        h > 0.0 ? fmt::format(" (static limit g B/(2h) = {:.2f} m/s^2 for a centred CoG)", m_.gravity_mps2 * m_.gauge_m / (2.0 * h))
+                : std::string();
+    return fmt::format("the {} track lifted off the ground (load 0 N) at t = {:.3f} s, lateral acceleration {:.2f} "
+                       "m/s^2{}: the vehicle tips over, which the planar model cannot follow; the run ends there",
+                       e.load_left_N < e.load_right_N ? "left" : "right", t, e.ay_mps2, limit);
+  }
+  const double xc_end = e.load_centre_final_x_m;
+  const bool outside_too = !(xc_end >= m_.track.wheel_x_m.front() && xc_end <= m_.track.wheel_x_m.back());
+  if (e.load_centre_outside && (e.load_transfer_converged || outside_too)) {
+    const bool ahead = e.load_centre_x_m > m_.track.wheel_x_m.back();
+    const double arm = ahead ? x_front : x_rear;
+    const std::string limit =
+        h > 0.0 ? fmt::format(" (static limit g x/h = {:.2f} m/s^2, x = {:.3f} m from the CoG to that wheel)", m_.gravity_mps2 * arm / h, arm)
+                : std::string();
+    return fmt::format("the load centre would lie {} road wheel at t = {:.3f} s, longitudinal acceleration {:.2f} "
+                       "m/s^2{}: the vehicle pitches over that wheel, which the planar model cannot follow; the run "
+                       "ends there",
+                       ahead ? "ahead of the front" : "behind the rear", t, e.ax_mps2, limit);
+  }
+  if (!e.load_transfer_converged)
+    return fmt::format("the quasi-static load transfer found no consistent load distribution at t = {:.3f} s (its "
+                       "loop of loads and accelerations diverges: the CoG, {:.3g} m high, is too high for a load "
+                       "transfer without roll and pitch dynamics in this manoeuvre; load_transfer: suspension models "
+                       "them); the run ends there",
+                       t, h);
+  return {};
+}
+
+void PlanarModel::monitor(double t, std::span<const double> x, int mode, sim::ModelData& data, sim::Verdict& v) const {
   if (v.indicator.empty()) v.indicator = "max_side_slip_deg";
+  auto& d = static_cast<PlanarData&>(data);
+  if (!v.terminal) {
+    const std::string tip = tip_over(t, x, mode, d);
+    if (!tip.empty()) {
+      if (!v.unstable) v.since_s = t;
+      v.unstable = true;
+      v.terminal = true;
+      v.reason = tip;
+      return;
+    }
+  }
+  if (v.terminal) return;
   // Below the minimum speed the side-slip angle is not judged (compared squared: no square root).
   const double min_speed = stability_.min_speed_mps;
   if (x[3] * x[3] + x[4] * x[4] < min_speed * min_speed) return;

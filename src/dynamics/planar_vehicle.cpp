@@ -137,7 +137,9 @@ HullEvaluation evaluate_suspended(const PlanarVehicle& m, const HullState& s, co
     fz[k] = std::max(0.0, g_static[k] - m.heave_k * (s.heave_m + s.roll_rad * y[k]) -
                               m.heave_c * (s.heave_rate_mps + s.roll_rate_radps * y[k]));
     const double p = -m.cog_x_m * g_static[k] - m.pitch_k * s.pitch_rad - m.pitch_c * s.pitch_rate_radps;
-    xc[k] = fz[k] > 0.0 ? std::clamp(-p / fz[k], x_lo, x_hi) : 0.0;
+    const double xc_free = fz[k] > 0.0 ? -p / fz[k] : 0.0;
+    if (!(xc_free >= x_lo && xc_free <= x_hi)) e.load_centre_outside = true;
+    xc[k] = fz[k] > 0.0 ? std::clamp(xc_free, x_lo, x_hi) : 0.0;
     pitch_moment += -xc[k] * fz[k];  // what the track can actually transmit
   }
   e.load_left_N = fz[0];
@@ -149,11 +151,15 @@ HullEvaluation evaluate_suspended(const PlanarVehicle& m, const HullState& s, co
   double tl = 0.0, tr = 0.0;
   const TrackPair tracks(*m.contact, kl, kr, cs, wheels_left, wheels_right);
   const RollingFactors rf(m, kl, kr);
+  e.load_transfer_converged = false;
   for (int it = 0; it < 40; ++it) {
     e.left = tracks.left({fz[0], xc[0], tl});
     e.right = tracks.right({fz[1], xc[1], tr});
     ++e.load_iterations;
-    if (!lift || std::abs(e.left.longitudinal_N - tl) + std::abs(e.right.longitudinal_N - tr) <= 1e-9 * N) break;
+    if (!lift || std::abs(e.left.longitudinal_N - tl) + std::abs(e.right.longitudinal_N - tr) <= 1e-9 * N) {
+      e.load_transfer_converged = true;
+      break;
+    }
     tl = e.left.longitudinal_N;
     tr = e.right.longitudinal_N;
   }
@@ -193,6 +199,7 @@ HullEvaluation evaluate_rigid(const PlanarVehicle& m, const HullState& s, const 
   // The passes below change only the loads: the contacts' load-independent work is done once.
   const TrackPair tracks(*m.contact, kl, kr, cs, wheels_left, wheels_right);
   const RollingFactors rf(m, kl, kr);
+  bool passes_unloaded = false, passes_loaded = false;  // whether some pass had a track unloaded, some not
   // One pass: loads for assumed CoG accelerations (ax, ay) and track tensions -> forces -> the
   // accelerations those forces produce.
   auto pass = [&](double ax_in, double ay_in) {
@@ -202,10 +209,12 @@ HullEvaluation evaluate_rigid(const PlanarVehicle& m, const HullState& s, const 
     // the CoG is cog_x ahead of). Roll: moments about the centre-line split left (+gauge/2) and right.
     const double h = m.cog_height_m;
     e.load_centre_x_m = m.cog_x_m + h * fx / g_normal;
+    e.load_centre_outside = !(e.load_centre_x_m >= m.track.wheel_x_m.front() && e.load_centre_x_m <= m.track.wheel_x_m.back());
     const double dl = (N * m.cog_y_m + m.mass_kg * h * fy) / m.gauge_m;
     e.load_left_N = std::clamp(0.5 * N + dl, 0.0, N);
     e.load_right_N = N - e.load_left_N;
     e.track_unloaded = e.load_left_N <= 0.0 || e.load_right_N <= 0.0;
+    (e.track_unloaded ? passes_unloaded : passes_loaded) = true;
     e.left = tracks.left({e.load_left_N, e.load_centre_x_m, tension_l});
     e.right = tracks.right({e.load_right_N, e.load_centre_x_m, tension_r});
     const auto [Fx, Fy] = hull_forces(m, tp, rf, e);
@@ -215,6 +224,7 @@ HullEvaluation evaluate_rigid(const PlanarVehicle& m, const HullState& s, const 
   // Start from the centripetal accelerations (exact in a steady turn).
   double ax = -s.v_mps * r, ay = s.u_mps * r;
   auto next = pass(ax, ay);
+  e.load_transfer_converged = !(transfer || lift);  // one pass is exact without load transfer or wheel lift
   if (transfer || lift) {
     // The loads are affine in (ax, ay) and each track's forces smooth in its load and load centre, so
     // Newton's method converges in about two passes (plain fixed-point iteration contracts only by
@@ -264,7 +274,10 @@ HullEvaluation evaluate_rigid(const PlanarVehicle& m, const HullState& s, const 
       const double r0 = next[0] - ax, r1 = next[1] - ay;
       const double dt_l = e.left.longitudinal_N - tension_l, dt_r = e.right.longitudinal_N - tension_r;
       const double scale = 1e-10 * (1.0 + std::abs(ax) + std::abs(ay));
-      if (std::abs(r0) + std::abs(r1) <= scale && (!lift || std::abs(dt_l) + std::abs(dt_r) <= 1e-9 * N)) break;
+      if (std::abs(r0) + std::abs(r1) <= scale && (!lift || std::abs(dt_l) + std::abs(dt_r) <= 1e-9 * N)) {
+        e.load_transfer_converged = true;
+        break;
+      }
       const double det = j00 * j11 - j01 * j10;
       if (transfer && std::abs(det) > 1e-12) {
         double dx = -(j11 * r0 - j01 * r1) / det, dy = -(-j10 * r0 + j00 * r1) / det;
@@ -304,6 +317,13 @@ HullEvaluation evaluate_rigid(const PlanarVehicle& m, const HullState& s, const 
   }
   ax = next[0];
   ay = next[1];
+  // Newton alternating between a track lifted and loaded has its solution at the lift-off itself
+  // (the loads' kink), where it cannot settle on either side.
+  e.at_lift_off = !e.load_transfer_converged && passes_unloaded && passes_loaded;
+  // The left track's load the final accelerations call for, before clamping to [0, N].
+  e.load_left_unclamped_N =
+      0.5 * N + (N * m.cog_y_m + m.mass_kg * m.cog_height_m * (transfer ? gy - ay : gy)) / m.gauge_m;
+  e.load_centre_final_x_m = m.cog_x_m + m.cog_height_m * (transfer ? gx - ax : gx) / g_normal;
   e.load_centre_right_x_m = e.load_centre_x_m;
   e.ax_mps2 = ax;
   e.ay_mps2 = ay;

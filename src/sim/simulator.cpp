@@ -288,6 +288,7 @@ struct Simulator::Impl {
         else resolve(t);
         if (observer && t < horizon - 1e-12) emit(t, x);
         restart = true;
+        if (verdict.terminal) return true;
         report_progress(t);
         continue;
       }
@@ -304,6 +305,7 @@ struct Simulator::Impl {
       // (dense output), not the next step's.
       if (t_int > t) samples_until(t_int, state_at);
       finish_step();
+      if (verdict.terminal) return end_at_step();
       const double t0 = t_int;
       double t1 = t0;
       const long rhs0 = stats.rhs_evaluations;
@@ -349,6 +351,7 @@ struct Simulator::Impl {
         g_prev.swap(g_new);
         step_end_pending = true;
         if (t1 <= t_end) finish_step();  // else when its samples past t_end are out
+        if (verdict.terminal) return end_at_step();
         report_progress(std::min(t_int, t_end));
         if (t1 >= t_end) {
           stepper->state_at(t_end, tmp);
@@ -375,8 +378,17 @@ struct Simulator::Impl {
       else resolve(t);
       if (observer && t < horizon - 1e-12) emit(t, x);
       restart = true;
+      if (verdict.terminal) return true;  // judged at the event: the run ends here
       report_progress(t);
     }
+    return true;
+  }
+
+  // A terminal verdict at the end of the last accepted step (x_int, t_int): the run ends there.
+  bool end_at_step() {
+    x = x_int;
+    t = t_int;
+    pending = false;
     return true;
   }
 
@@ -433,6 +445,7 @@ struct Simulator::Impl {
         apply_event(k, t);
         if (observer && t < horizon - 1e-12) emit(t, x);
         restart = true;
+        if (verdict.terminal) return true;
       } else {
         samples_until(t_stop, state_at);
         x = x1;
@@ -445,6 +458,7 @@ struct Simulator::Impl {
           model.after_step(t, x, mode, *data);
         }
         model.monitor(t, x, mode, *data, verdict);
+        if (verdict.terminal) return true;
       }
       report_progress(t);
     }
@@ -496,8 +510,9 @@ void Simulator::initialize(double t0, std::span<const double> x0, int mode) {
 bool Simulator::advance_to(double t_end) {
   auto& s = *impl_;
   if (s.failed) return false;
-  if (!std::isfinite(t_end) || t_end < s.t - 1e-12)
+  if (!std::isfinite(t_end) || (t_end < s.t - 1e-12 && !s.verdict.terminal))
     throw ConfigError({}, "t_end", fmt::format("advance_to({}) from t = {}: expected a finite time >= the current one", t_end, s.t));
+  if (s.verdict.terminal) return true;  // the model could not go on: the run stays where it ended
   return s.opt.method == IntegrationMethod::FixedRk4 ? s.advance_rk4(t_end) : s.advance_adaptive(t_end);
 }
 
@@ -569,6 +584,7 @@ Status Simulator::status() const {
 }
 const std::string& Simulator::message() const { return impl_->failed ? impl_->message : impl_->verdict.reason; }
 const Verdict& Simulator::verdict() const { return impl_->verdict; }
+bool Simulator::ended() const { return impl_->verdict.terminal; }
 const std::vector<Event>& Simulator::events() const { return impl_->events; }
 const Stats& Simulator::stats() const { return impl_->stats; }
 
@@ -623,14 +639,15 @@ SimulationResult simulate(const Model& model, const SimulationOptions& options, 
     check_on_the_way(ts);
     if (!ok || stopped) break;
     if (ts > sim.time() && !(ok = sim.advance_to(ts))) break;
+    if (sim.ended()) break;  // the model could not go on before ts: no snapshot there
     if (snapshots.observer) snapshots.observer(Sample{ts, sim.mode(), sim.state(), {}});
   }
   check_on_the_way(options.duration_s);
   if (!stopped) {
     ok = ok && sim.advance_to(options.duration_s);
     if (ok) sim.emit_sample();
-  } else if (!(options.output_interval_s > 0.0)) {
-    sim.emit_sample();  // without a grid the instant had no sample: the run's last one, as at the end
+  } else if (!(options.output_interval_s > 0.0) || sim.ended()) {
+    sim.emit_sample();  // the instant had no sample (no grid, or a terminal verdict between grid points)
   }
   SimulationResult r;
   r.status = sim.status();

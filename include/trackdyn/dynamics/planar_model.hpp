@@ -90,6 +90,8 @@ class PlanarModel final : public sim::Model {
  private:
   HullEvaluation evaluate(double t, std::span<const double> x, int mode, std::span<const double> inputs,
                           std::span<double> dxdt, contact::WheelForce* wl, contact::WheelForce* wr) const;
+  // Why the vehicle tips over at the accepted state (x at t), "" if it does not (see monitor()).
+  std::string tip_over(double t, std::span<const double> x, int mode, sim::ModelData& data) const;
   // Writes the state-only columns: the first kStateOutputs and the drive's states (the last columns).
   void put_state_outputs(std::span<const double> x, sim::ModelData& data, std::span<double> y) const;
   static constexpr std::size_t kStateOutputs = 8;  // x_m ... speed_mps

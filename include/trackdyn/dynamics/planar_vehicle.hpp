@@ -89,6 +89,13 @@ struct HullEvaluation {
   double load_centre_right_x_m = 0;          // the right track's (differs from the left's only with suspension)
   int load_iterations = 0;                   // track-module evaluation passes (load transfer, wheel lift)
   bool track_unloaded = false;               // one track's load reached zero (tip-over onset)
+  bool load_transfer_converged = true;       // the load-transfer passes agreed (else the last pass is returned)
+  double load_left_unclamped_N = 0;          // quasi-static: the left load the final accelerations call for
+  double load_centre_final_x_m = 0;          // quasi-static: the load centre they call for (not clamped)
+  bool at_lift_off = false;                  // not converged, passes alternating between a track lifted and
+                                             // loaded: the solution is the lift-off itself
+  bool load_centre_outside = false;          // the load centre would lie behind the rear or ahead of the front
+                                             // road wheel (clamped there): the hull pitches over that wheel
 };
 
 // The contact models' own states of both tracks (slices of the caller's state vector) and where their

@@ -16,7 +16,8 @@
 //  * handle_event() / resolve_mode() may switch the mode and project the state (a locking drum is set
 //    to exactly zero speed); resolve_mode() is idempotent.
 //  * monitor() is called at every accepted step and output instant; it records a physical verdict
-//    (spin-out, tip-over); it never stops the run.
+//    (spin-out, tip-over). A verdict marked `terminal` (the model cannot go on: the vehicle tips over)
+//    ends the run at the accepted step or event where it was set; any other verdict never stops it.
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -42,6 +43,8 @@ struct Verdict {
   std::string reason;          // "CoG side-slip exceeded 30 deg", ...
   double indicator_max = 0.0;  // the monitored quantity's largest value (e.g. side-slip in deg)
   std::string indicator;       // its name and unit, e.g. "max_side_slip_deg"
+  bool terminal = false;       // with unstable: the model cannot go on (a track lifted off, the vehicle
+                               // tips); the Simulator ends the run at the accepted step or event of it
 };
 
 // Mutable per-run data besides the integrated state. Models derive their own (memory, scratch).

@@ -64,7 +64,8 @@ struct IntegratorOptions {
 enum class Status {
   Completed,         // reached the end time; the verdict is stable
   Unstable,          // the model's monitor judged it unstable (spin-out, ...): the run reached the end time,
-                     // or, with integrator.stop_when_unstable, ended at the next output instant
+                     // or, with integrator.stop_when_unstable, ended at the next output instant, or, for a
+                     // terminal verdict (tip-over), ended at the step where it was found
   IntegratorFailed,  // step collapse, non-finite state or work budget: time and state are in the message
 };
 const char* to_string(Status s);
@@ -103,8 +104,11 @@ class Simulator {
   void initialize(double t0, std::span<const double> x0, int mode);
   // Integrates to t_end (>= time()). Returns false once the run has failed (then status() and
   // message() say why; time() and state() are where it failed). Output instants on the sampling grid
-  // inside (time(), t_end] are passed to the observer.
+  // inside (time(), t_end] are passed to the observer. After a terminal verdict (ended()) it returns
+  // true at once: time() and state() stay where the model could not go on.
   bool advance_to(double t_end);
+  // True once the model's monitor gave a terminal verdict (e.g. the vehicle tips over).
+  bool ended() const;
 
   // Output instants every `interval_s` (0: none on a grid) plus events; `horizon_s` bounds the grid.
   // `columns` (indices into output_variables(), empty: all) are the outputs the observer reads; the
