@@ -219,6 +219,7 @@ int run_scenario(const RunOptions& o) {
   const sim::Model& model = *prep.model;
   const std::vector<std::size_t> kept = chosen_columns(o.columns, model, o.scenario);
   io::OutputCsv table(model, kept);  // header and rows (text in memory, streamed to the file in chunks)
+  table.set_time_resolution(prep.setup.output_interval_s);
   const VariableList outputs = table.variables();  // the CSV's columns after t_s
   if (!prep.impossible.empty()) {
     // A physical status, not bad input (e.g. no stationary circle for the calibration): the summary says

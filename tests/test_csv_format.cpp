@@ -13,6 +13,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -256,6 +257,29 @@ TEST(CsvFormat, OutputTableRowsFromDeclaredOutputs) {
                 fmt7(1e7 / (i + 1)) + "\n";
   }
   EXPECT_EQ(csv.text(), expected);
+}
+
+// Output instants closer than the 6 decimals of t_s: the table takes enough decimals that every row's
+// time stays distinct (before: 1001 rows 1e-7 s apart had 101 distinct times).
+TEST(CsvFormat, TimeColumnKeepsCloseInstantsApart) {
+  TableModel m;
+  for (const double interval : {1e-7, 3e-6, 1e-5, 0.01}) {
+    io::OutputCsv csv(m);
+    csv.set_time_resolution(interval);
+    std::vector<std::string> times;
+    for (int i = 0; i < 200; ++i) csv.add_row(interval * i, std::vector<double>{0.0, 0.0, 0.0, 0.0});
+    std::istringstream rows{std::string(csv.text())};
+    std::string line;
+    while (std::getline(rows, line)) times.push_back(line.substr(0, line.find(',')));
+    ASSERT_EQ(times.size(), 200u);
+    for (std::size_t i = 1; i < times.size(); ++i) {
+      EXPECT_LT(std::stod(times[i - 1]), std::stod(times[i])) << interval << ": " << times[i - 1] << " " << times[i];
+      EXPECT_NEAR(std::stod(times[i]), interval * static_cast<double>(i), 0.01 * interval);
+    }
+    if (interval >= 1e-5) {
+      EXPECT_EQ(times[1], fixed6(interval));  // the usual 6 decimals otherwise
+    }
+  }
 }
 
 TEST(CsvFormat, OutputTableWithTheModeNameLast) {

@@ -196,6 +196,12 @@ OutputCsv::OutputCsv(const sim::Model& model, std::vector<std::size_t> columns, 
   reserve(chunk_ + 2 * kRoom * (n + 1));  // a full chunk and a row: grows only for long mode names
 }
 
+void OutputCsv::set_time_resolution(double interval_s) {
+  time_decimals_ = 6;
+  if (interval_s > 0.0 && interval_s < 1e-5)  // a row's room (kRoom) holds up to 15 decimals of |t| < 1e15
+    time_decimals_ = std::min(15, static_cast<int>(std::ceil(-std::log10(interval_s))) + 2);
+}
+
 VariableList OutputCsv::variables() const {
   const auto& outs = model_.output_variables();
   if (columns_.empty()) return outs;
@@ -253,7 +259,10 @@ void OutputCsv::add_row(double t, std::span<const double> y) {
   const std::size_t room = kRoom * (y.size() + 1);
   const bool memo_fits = size_ + room < (std::size_t{1} << 32) - (std::size_t{1} << 20);
   memo_valid_ = memo_valid_ && memo_fits;
-  char* p = format_fixed6(t, reserve(room));
+  char* p = reserve(room);
+  p = time_decimals_ == 6 || !std::isfinite(t) || !(std::abs(t) < 1e15)
+          ? format_fixed6(t, p)
+          : std::to_chars(p, p + 32, t, std::chars_format::fixed, time_decimals_).ptr;
   std::size_t k = 0;
   for (const std::size_t mode_column : mode_columns_) {
     for (const std::size_t end = std::min(mode_column, y.size()); k < end; ++k) p = put_cell(k, y[k], p);

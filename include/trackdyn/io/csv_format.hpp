@@ -44,6 +44,9 @@ class OutputCsv {
   // The declared outputs written after t_s, in order.
   VariableList variables() const;
   std::string header() const;
+  // Output instants `interval_s` apart (0: every step): t_s gets enough decimals that the instants stay
+  // distinct in the text (6, as format_fixed6, down to 1e-5 s; then two more than the interval's).
+  void set_time_resolution(double interval_s);
   // Appends one row; y.size() == model.output_variables().size() (with columns: only those are read).
   void add_row(double t, std::span<const double> y);
   std::string_view text() const { return {buf_.get(), size_}; }
@@ -70,6 +73,7 @@ class OutputCsv {
   std::vector<std::size_t> mode_columns_;  // positions in the row of outputs with unit "mode"
   std::unique_ptr<char[]> buf_;
   std::size_t chunk_, size_ = 0, capacity_ = 0;
+  int time_decimals_ = 6;
 };
 
 }  // namespace trackdyn::io
