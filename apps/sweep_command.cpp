@@ -249,7 +249,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out_dir, "write sweep.csv and sweep.json to this folder");
   cmd->add_option("--set", o->sets, "override a scenario parameter in every case, e.g. load_transfer=quasi_static");
   cmd->add_option("--max-cases", o->max_cases, "refuse a study with more cases than this (default: the study's max_cases)")
-      ->check(whole_number(1, 1000000000LL));
+      ->check(whole_number(1, 1000000LL));  // the study's max_cases bound: inputs and results are held in memory
   cmd->add_flag("--plot", o->plot, "also write PNG summary plots (needs --out)");
   cmd->add_flag("--quiet,-q", o->quiet, "no summary line, no progress");
   cmd->callback([o, &exit_code] { exit_code = run_sweep_command(*o); });

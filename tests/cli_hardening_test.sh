@@ -112,9 +112,9 @@ check "gauge 1716 --strict exit 2" run 2 --strict steady "$work/mm.yaml" -n 2 --
 check "gauge 1716 --strict named" contains "$err" "error: $work/mm.yaml: field 'track.gauge_m'"
 check "--strict writes nothing" empty_dir "$work/o_mm_strict"
 check "--strict after the command" run 2 steady "$work/mm.yaml" -n 2 --strict
-edit "$veh" "mass_kg: 8074" "mass_kg: 5e13" "$work/heavy.yaml"
-check "mass 5e13 warns" run 0 steady "$work/heavy.yaml" -n 2 --set vehicle.driveline.engine_power_kW=0
-check "mass 5e13 warning" contains "$err" "field 'mass_kg': value 5e+13 kg is outside the plausible range"
+edit "$veh" "mass_kg: 8074" "mass_kg: 5e7" "$work/heavy.yaml"
+check "mass 5e7 warns" run 0 steady "$work/heavy.yaml" -n 2 --set vehicle.driveline.engine_power_kW=0
+check "mass 5e7 warning" contains "$err" "field 'mass_kg': value 5e+07 kg is outside the plausible range"
 edit "$veh" "sprocket_radius_m: 0.25" "sprocket_radius_m: 2.5e-12" "$work/sprocket.yaml"
 check "sprocket 2.5e-12 --strict" run 2 --strict steady "$work/sprocket.yaml" -n 2
 check "sprocket named" contains "$err" "field 'track.sprocket_radius_m'"

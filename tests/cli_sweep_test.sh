@@ -124,7 +124,7 @@ check "--set writes nothing" empty_dir "$work/out_set"
 check "--threads abc exit 2" run 2 sweep "$work/small.yaml" --threads abc
 check "--threads abc says integer" contains "$err" "--threads: expected an integer in [1, 4096], got 'abc'"
 check "--max-cases -1 exit 2" run 2 sweep "$work/small.yaml" --max-cases -1
-check "--max-cases -1 named" contains "$err" "--max-cases: expected an integer in [1, 1000000000], got '-1'"
+check "--max-cases -1 named" contains "$err" "--max-cases: expected an integer in [1, 1000000], got '-1'"
 if [ -d /proc/self ]; then  # nobody, not even root, may create files there
   check "unwritable --out exit 2" run 2 sweep "$work/small.yaml" --out /proc/self -q
   check "unwritable --out named" contains "$err" "trackdyn: error: cannot write /proc/self: "

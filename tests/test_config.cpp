@@ -87,7 +87,8 @@ TEST(Config, MistypedValues) {
 TEST(Config, OutOfRangeValues) {
   expect_error(replace(kGood, "contact_length_m: 1.6", "contact_length_m: -1.6"), "track.contact_length_m",
                "expected a finite number > 0 m, got -1.6");
-  expect_error(replace(kGood, "5000", "0"), "mass_kg", "> 0 kg");
+  expect_error(replace(kGood, "5000", "0"), "mass_kg", "(0, 1e+08] kg");
+  expect_error(replace(kGood, "5000", "1e308"), "mass_kg", "(0, 1e+08] kg, got 1e+308");  // products would overflow
   expect_error(std::string(kGood) + "cog:\n  x_m: 0.9\n", "cog.x_m", "within the contact length");
   expect_error(replace(kGood, "track:\n", "track:\n  road_wheels:\n    count: 3\n    positions_m: [-0.8, 0.9, 0.1]\n"),
                "track.road_wheels.positions_m[1]", "within");

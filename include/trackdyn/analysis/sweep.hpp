@@ -38,7 +38,7 @@ struct SweepParameter {
     v.field("to", to, {.doc = "grid or lhs: last value (inclusive) / upper bound, in the parameter's unit", .min = -1e15, .max = 1e15});
     v.field("step", step, {.doc = "grid: spacing from `from` to `to` (to included when it lands on the grid)",
                            .min = 0.0, .min_open = true});
-    v.field("count", count, {.doc = "grid: number of evenly spaced values from `from` to `to` (0: not given)", .min = 0.0, .max = 1e9});
+    v.field("count", count, {.doc = "grid: number of evenly spaced values from `from` to `to` (0: not given)", .min = 0.0, .max = 1e6});
   }
 };
 
@@ -59,7 +59,7 @@ struct LhsOptions {
   template <class V>
   void visit(V& v) {
     v.field("cases", cases, {.doc = "lhs: number of cases (each parameter's range is cut into this many strata, each hit once)",
-                             .min = 0.0, .max = 1e9});
+                             .min = 0.0, .max = 1e6});
     v.field("seed", seed, {.doc = "lhs: seed of the generator (mt19937_64): the same seed gives the same cases on any machine",
                            .min = 0.0, .max = 2147483647.0});
   }
@@ -89,8 +89,10 @@ struct Study {
     v.list("parameters", parameters, "the swept parameters (one input column each)");
     v.list("cases", cases, "list: the cases, one row of values each");
     v.group("lhs", lhs, "Latin hypercube options");
-    v.field("max_cases", max_cases, {.doc = "refuse a study with more cases than this (counted before any case is made)",
-                                     .min = 1.0, .max = 1e9});
+    v.field("max_cases", max_cases,
+            {.doc = "refuse a study with more cases than this (counted before any case is made); at most 1e6, as every "
+                    "case's inputs and results are held in memory (about 1 GB for 1e6 cases): split larger studies",
+             .min = 1.0, .max = 1e6});
   }
   void check(const schema::Context& ctx) const;
 };

@@ -146,7 +146,7 @@ struct Vehicle {
   void visit(V& v) {
     v.field("name", name, {.doc = "display name"});
     v.field("source", source, {.doc = "provenance of the data (cite, or mark values as assumed)"});
-    v.field("mass_kg", mass_kg, {.unit = "kg", .doc = "vehicle mass", .min = 0.0, .min_open = true, .required = true, .plausible_min = 100.0, .plausible_max = 2e5});
+    v.field("mass_kg", mass_kg, {.unit = "kg", .doc = "vehicle mass (the largest tracked machines, bucket-wheel excavators, weigh about 1.4e7 kg)", .min = 0.0, .max = 1e8, .min_open = true, .required = true, .plausible_min = 100.0, .plausible_max = 2e5});
     v.field("yaw_radius_of_gyration_m", yaw_radius_of_gyration_m,
             {.unit = "m", .doc = "radius of gyration about the vertical axis through the CoG (0 = not given)", .min = 0.0, .max = 1e3, .plausible_min = 0.1, .plausible_max = 10.0, .zero_is_unset = true});
     v.group("cog", cog, "centre of gravity");
