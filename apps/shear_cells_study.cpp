@@ -29,11 +29,6 @@ struct Options {
   bool plot = false;
 };
 
-// The transport formulation's states are integrated with at least 2000 RK4 steps per belt speed, more
-// when the states are stiff (contact::belt_speed_study). All belt speeds together may take this many
-// cell updates (steps x cells of one track; about 10 s).
-constexpr double kMaxCellSteps = 2e8;
-
 int run(const Options& o) {
   const auto speeds = parse_values(o.belt_speeds, "--belt-speeds", kDefaultMaxCases, "give fewer belt speeds", "belt speeds");
   for (double v : speeds)
@@ -58,18 +53,15 @@ int run(const Options& o) {
   const contact::ShearCellsContact transport(c.geometry(), c.layout(), p);
   // One track's static share of the weight (level ground), at the CoG position.
   const contact::TrackLoad load{0.5 * m.mass_kg * m.gravity_mps2 * std::cos(m.slope_rad), m.cog_x_m, 0.0};
-  // The work, estimated before it starts (as belt_speed_study chooses its steps).
-  double steps = 0.0;
-  for (double vt : speeds) {
-    const double rate = transport.stiffness_rate({vt - o.slide_speed_mps, 0.0, 0.0, vt});
-    steps += std::max(2000.0, std::ceil(4.0 * rate * o.duration_s));
-  }
+  // The work, known before it starts (the transport states' RK4 steps times the cells).
   const double cells = static_cast<double>(transport.cell_count());
-  if (!(steps * cells <= kMaxCellSteps))
+  const double work = contact::belt_speed_study_cell_updates(transport, o.slide_speed_mps, o.duration_s, speeds);
+  if (!(work <= contact::kMaxBeltStudyCellUpdates))
     throw UsageError(fmt::format("options --time {:g} s, --slide-speed {:g} m/s: the transport formulation needs about {} "
                                  "integration steps of {:g} cells over these belt speeds, above the limit of {:g} cell "
                                  "updates: use a shorter --time, a lower --slide-speed or lower --belt-speeds",
-                                 o.duration_s, o.slide_speed_mps, count_text(steps), cells, kMaxCellSteps));
+                                 o.duration_s, o.slide_speed_mps, count_text(work / cells), cells,
+                                 contact::kMaxBeltStudyCellUpdates));
   if (!o.out_dir.empty()) check_output_folder(o.out_dir);
   const auto rows = contact::belt_speed_study(transport, load, o.slide_speed_mps, o.duration_s, speeds);
   const double muW = c.geometry().mu_longitudinal * load.normal_load_N;

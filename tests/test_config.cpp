@@ -89,6 +89,7 @@ TEST(Config, OutOfRangeValues) {
                "expected a finite number > 0 m, got -1.6");
   expect_error(replace(kGood, "5000", "0"), "mass_kg", "(0, 1e+08] kg");
   expect_error(replace(kGood, "5000", "1e308"), "mass_kg", "(0, 1e+08] kg, got 1e+308");  // products would overflow
+  expect_error(replace(kGood, "5000", "-0.9999999"), "mass_kg", "got -0.9999999");  // as given, not "-1"
   expect_error(std::string(kGood) + "cog:\n  x_m: 0.9\n", "cog.x_m", "within the contact length");
   expect_error(replace(kGood, "track:\n", "track:\n  road_wheels:\n    count: 3\n    positions_m: [-0.8, 0.9, 0.1]\n"),
                "track.road_wheels.positions_m[1]", "within");

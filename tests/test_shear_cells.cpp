@@ -387,6 +387,17 @@ TEST(ShearCells, ClassicDivergenceStudyMatchesItsLimits) {
   EXPECT_NEAR(last.transport_force_N, muW * ((1 - std::exp(-j / K)) + Td * vs / K * std::exp(-j / K)), 1e-3 * muW);
   EXPECT_THROW(belt_speed_study(c, {W, 0.0, 0.0}, vs, T, std::vector<double>{0.0}), ConfigError);
   EXPECT_THROW(belt_speed_study(c, {W, 0.0, 0.0}, 0.0, T, speeds), ConfigError);
+  // A duration that would take hours of RK4 steps is refused before any work, naming the field.
+  const double huge = 1e6;
+  EXPECT_GT(belt_speed_study_cell_updates(c, vs, huge, speeds), kMaxBeltStudyCellUpdates);
+  try {
+    belt_speed_study(c, {W, 0.0, 0.0}, vs, huge, speeds);
+    ADD_FAILURE() << "no ConfigError for a 1e6 s study";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "duration_s");
+    EXPECT_NE(std::string(e.what()).find("cell updates"), std::string::npos) << e.what();
+  }
+  EXPECT_LE(belt_speed_study_cell_updates(c, vs, T, speeds), kMaxBeltStudyCellUpdates);  // the study above
 }
 
 TEST(ShearCells, PivotKinematicsGiveBoundedSmoothForcesAtZeroBeltSpeed) {

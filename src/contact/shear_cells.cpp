@@ -498,6 +498,22 @@ void advance_states(const ShearCellsContact& c, const TrackKinematics& k, const 
   }
 }
 
+namespace {
+// RK4 steps of the transport states over duration_s: well inside the stability limit (2.8 / stiffness
+// rate) and at least 2000 per run.
+double study_steps(const ShearCellsContact& model, double vt, double slide_speed_mps, double duration_s) {
+  const double rate = model.stiffness_rate({vt - slide_speed_mps, 0.0, 0.0, vt});
+  return std::ceil(std::max(2000.0, 4.0 * rate * duration_s));
+}
+}  // namespace
+
+double belt_speed_study_cell_updates(const ShearCellsContact& model, double slide_speed_mps, double duration_s,
+                                     std::span<const double> belt_speeds_mps) {
+  double steps = 0.0;
+  for (double vt : belt_speeds_mps) steps += study_steps(model, vt, slide_speed_mps, duration_s);
+  return steps * static_cast<double>(model.cell_count());
+}
+
 std::vector<BeltSpeedPoint> belt_speed_study(const ShearCellsContact& model, const TrackLoad& load,
                                              double slide_speed_mps, double duration_s,
                                              std::span<const double> belt_speeds_mps) {
@@ -507,6 +523,15 @@ std::vector<BeltSpeedPoint> belt_speed_study(const ShearCellsContact& model, con
     throw ConfigError({}, "slide_speed_mps", fmt::format("expected a sliding speed > 0 m/s, got {:g}", slide_speed_mps));
   if (!(duration_s > 0.0) || !std::isfinite(duration_s))
     throw ConfigError({}, "duration_s", fmt::format("expected a duration > 0 s, got {:g}", duration_s));
+  for (double vt : belt_speeds_mps)
+    if (!(vt > 0.0) || !std::isfinite(vt))
+      throw ConfigError({}, "belt_speeds_mps", fmt::format("expected belt speeds > 0 m/s, got {:g}", vt));
+  const double work = belt_speed_study_cell_updates(model, slide_speed_mps, duration_s, belt_speeds_mps);
+  if (!(work <= kMaxBeltStudyCellUpdates))
+    throw ConfigError({}, "duration_s",
+                      fmt::format("{:g} s at {:g} m/s sliding needs {:.3g} cell updates over these belt speeds, above "
+                                  "the limit of {:g}: a shorter duration, a lower sliding speed or fewer belt speeds",
+                                  duration_s, slide_speed_mps, work, kMaxBeltStudyCellUpdates));
   ShearCellsParams cp = model.params();
   cp.formulation = ShearFormulation::Classic;
   const ShearCellsContact classic(model.geometry(), model.layout(), cp);
@@ -515,8 +540,6 @@ std::vector<BeltSpeedPoint> belt_speed_study(const ShearCellsContact& model, con
   std::vector<CellDiagnostics> diag(cells);
   std::vector<BeltSpeedPoint> out;
   for (double vt : belt_speeds_mps) {
-    if (!(vt > 0.0) || !std::isfinite(vt))
-      throw ConfigError({}, "belt_speeds_mps", fmt::format("expected belt speeds > 0 m/s, got {:g}", vt));
     BeltSpeedPoint p;
     p.belt_speed_mps = vt;
     p.slid_distance_m = slide_speed_mps * duration_s;
@@ -527,11 +550,9 @@ std::vector<BeltSpeedPoint> belt_speed_study(const ShearCellsContact& model, con
     classic.cells(k, load, {}, diag);
     p.contact_time_s = diag[0].contact_time_s;
     p.classic_shear_m = std::abs(diag[0].shear_x_m);
-    // Transport: classical RK4 on the states at constant kinematics, steps well inside its stability
-    // limit (2.8 / stiffness rate) and at least 2000 per run.
+    // Transport: classical RK4 on the states at constant kinematics (study_steps).
     std::fill(s.begin(), s.end(), 0.0);
-    const double rate = model.stiffness_rate(k);
-    advance_states(model, k, load, duration_s, static_cast<long>(std::ceil(std::max(2000.0, 4.0 * rate * duration_s))), s);
+    advance_states(model, k, load, duration_s, static_cast<long>(study_steps(model, vt, slide_speed_mps, duration_s)), s);
     p.transport_force_N = model.evaluate(k, load, s, ds).longitudinal_N;
     model.cells(k, load, s, diag);
     p.transport_shear_m = std::abs(diag[0].shear_x_m);

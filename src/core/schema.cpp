@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 namespace trackdyn::schema {
 
@@ -10,6 +12,14 @@ namespace {
 std::string num(double x) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   return fmt::format("{:g}", x);
+}
+
+// A value as given: 6 digits when they are exact, else the shortest text that reads back as it (so a
+// message never calls 0.9999999 "1").
+std::string value_text(double x) {
+  const std::string s = num(x);
+  if (!std::isfinite(x) || std::strtod(s.c_str(), nullptr) == x) return s;
+  return fmt::format("{}", x);
 }
 
 double parse_double(const std::string& path, const std::string& text) {
@@ -63,7 +73,7 @@ std::string range_violation(double value, const Spec& spec) {
   const std::string range = describe_range(spec);
   const std::string_view unit = spec.unit == "-" ? std::string_view() : spec.unit;
   return fmt::format("expected a finite number {}{}{}, got {}", range == "any" ? "" : range, unit.empty() ? "" : " ",
-                     unit, num(value));
+                     unit, value_text(value));
 }
 
 std::string describe_plausible(const Spec& spec) {
@@ -79,7 +89,7 @@ std::string plausibility_violation(double value, const Spec& spec) {
   if (spec.zero_is_unset && value == 0.0) return {};
   const std::string_view unit = spec.unit == "-" ? std::string_view() : spec.unit;
   return fmt::format("value {}{}{} is outside the plausible range {}{}{} (check the unit)",
-                     num(value), unit.empty() ? "" : " ", unit, describe_plausible(spec), unit.empty() ? "" : " ", unit);
+                     value_text(value), unit.empty() ? "" : " ", unit, describe_plausible(spec), unit.empty() ? "" : " ", unit);
 }
 
 std::string Warning::text() const {

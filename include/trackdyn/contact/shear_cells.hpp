@@ -190,8 +190,15 @@ struct BeltSpeedPoint {
   double transport_stiffness_Nspm = 0;  //   transport (instantaneous, states held: the damping term)
 };
 // `model` must use the transport formulation; its classic twin is built here. Belt speeds > 0 m/s.
+// ConfigError (field duration_s) when the work, belt_speed_study_cell_updates(), exceeds
+// kMaxBeltStudyCellUpdates (about 10 s).
 std::vector<BeltSpeedPoint> belt_speed_study(const ShearCellsContact& model, const TrackLoad& load,
                                              double slide_speed_mps, double duration_s,
                                              std::span<const double> belt_speeds_mps);
+// The study's work: RK4 steps (at least 2000, more when the states are stiff) times the cells of one
+// track, summed over the belt speeds. Known before any work is done.
+double belt_speed_study_cell_updates(const ShearCellsContact& model, double slide_speed_mps, double duration_s,
+                                     std::span<const double> belt_speeds_mps);
+inline constexpr double kMaxBeltStudyCellUpdates = 2e8;
 
 }  // namespace trackdyn::contact
