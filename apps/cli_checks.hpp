@@ -10,19 +10,25 @@
 #include <limits>
 #include <string>
 
+#include "trackdyn/core/schema.hpp"
+
 namespace trackdyn::cli {
 
 inline constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
-// A finite number in [lo, hi] (lo excluded with lo_open; an infinite bound is no bound). `unit` follows
-// the range in the message and the help, e.g. "m/s".
+// A finite number in [lo, hi] (lo excluded with lo_open; an infinite bound is no bound), checked and
+// described as the schema checks and describes a field's valid range. `unit` follows the range in the
+// message and the help, e.g. "m/s".
 inline CLI::Validator finite_number(double lo = -kNoLimit, double hi = kNoLimit, bool lo_open = false,
                                     const std::string& unit = "") {
-  std::string range;
+  schema::Spec spec;
+  spec.min = lo;
+  spec.max = hi;
+  spec.min_open = lo_open;
+  const std::string described = schema::describe_range(spec);  // "(0, 1e+15]", "> 0", "any"
   const std::string u = unit.empty() ? "" : " " + unit;
-  if (std::isfinite(lo) && std::isfinite(hi)) range = fmt::format(" in {}{:g}, {:g}]{}", lo_open ? "(" : "[", lo, hi, u);
-  else if (std::isfinite(lo)) range = fmt::format(" {} {:g}{}", lo_open ? ">" : ">=", lo, u);
-  else if (std::isfinite(hi)) range = fmt::format(" <= {:g}{}", hi, u);
+  std::string range;
+  if (described != "any") range = (std::isfinite(lo) && std::isfinite(hi) ? " in " : " ") + described + u;
   else if (!unit.empty()) range = fmt::format(" ({})", unit);
   const std::string expected = "expected a finite number" + range;
   return CLI::Validator(
@@ -32,8 +38,7 @@ inline CLI::Validator finite_number(double lo = -kNoLimit, double hi = kNoLimit,
         const char* e = text.data() + text.size();
         const auto [p, ec] = std::from_chars(b, e, v);
         const bool number = !text.empty() && ec == std::errc() && p == e && std::isfinite(v);
-        if (!number || v < lo || v > hi || (lo_open && v == lo))
-          return fmt::format("{}, got '{}'", expected, text);
+        if (!number || !schema::range_violation(v, spec).empty()) return fmt::format("{}, got '{}'", expected, text);
         return {};
       },
       "NUMBER" + range, "finite_number");
