@@ -402,18 +402,14 @@ std::string PlanarModel::tip_over(double t, std::span<const double> x, int mode,
 
 void PlanarModel::monitor(double t, std::span<const double> x, int mode, sim::ModelData& data, sim::Verdict& v) const {
   if (v.indicator.empty()) v.indicator = "max_side_slip_deg";
-  auto& d = static_cast<PlanarData&>(data);
-  if (!v.terminal) {
-    const std::string tip = tip_over(t, x, mode, d);
-    if (!tip.empty()) {
-      if (!v.unstable) v.since_s = t;
-      v.unstable = true;
-      v.terminal = true;
-      v.reason = tip;
-      return;
-    }
+  if (v.terminal) return;  // the run ended there: nothing after it is judged
+  if (std::string tip = tip_over(t, x, mode, data); !tip.empty()) {
+    if (!v.unstable) v.since_s = t;
+    v.unstable = true;
+    v.terminal = true;
+    v.reason = std::move(tip);
+    return;
   }
-  if (v.terminal) return;
   // Below the minimum speed the side-slip angle is not judged (compared squared: no square root).
   const double min_speed = stability_.min_speed_mps;
   if (x[3] * x[3] + x[4] * x[4] < min_speed * min_speed) return;
