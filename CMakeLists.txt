@@ -47,21 +47,13 @@ if(TRACKDYN_FUZZ)
 endif()
 
 # ---- the library: one static target per layer, dependencies PRIVATE unless a public header needs them.
-# Layers, lowest first: core, io, contact, driveline, models, solver, analysis (docs/architecture.md).
+# Layers, lowest first (docs/architecture.md): a file's folder is its layer, src/<layer>/ and
+# include/trackdyn/<layer>/ (models/planar, models/ride, models/steady are the models layer).
 # scripts/check_layers.py (run by the build, target check_layers) fails the build on a wrong-way include.
-set(TRACKDYN_LAYER_core src/core/error.cpp src/core/schema.cpp src/core/vehicle.cpp src/core/version.cpp src/sim/model.cpp)
-file(GLOB TRACKDYN_LAYER_io CONFIGURE_DEPENDS src/io/*.cpp)
-file(GLOB TRACKDYN_LAYER_contact CONFIGURE_DEPENDS src/contact/*.cpp)
-file(GLOB TRACKDYN_LAYER_driveline CONFIGURE_DEPENDS src/driveline/*.cpp)
-file(GLOB TRACKDYN_LAYER_models CONFIGURE_DEPENDS src/steady/*.cpp src/soft/*.cpp)
-list(FILTER TRACKDYN_LAYER_models EXCLUDE REGEX "ride_scenario\\.cpp$")
-list(APPEND TRACKDYN_LAYER_models src/dynamics/planar_vehicle.cpp src/dynamics/planar_model.cpp)
-set(TRACKDYN_LAYER_solver src/sim/simulator.cpp src/sim/cvode_stepper.cpp)
-file(GLOB TRACKDYN_LAYER_analysis CONFIGURE_DEPENDS src/analysis/*.cpp)
-list(APPEND TRACKDYN_LAYER_analysis src/dynamics/scenario.cpp src/dynamics/simulation.cpp src/dynamics/stationary.cpp
-  src/dynamics/cell_maps.cpp
-  src/soft/ride_scenario.cpp)
-set(TRACKDYN_LAYERS core io contact driveline models solver analysis)
+set(TRACKDYN_LAYERS core io solver terrain contact driveline models scenarios analysis)
+foreach(layer ${TRACKDYN_LAYERS})
+  file(GLOB_RECURSE TRACKDYN_LAYER_${layer} CONFIGURE_DEPENDS src/${layer}/*.cpp)
+endforeach()
 foreach(layer ${TRACKDYN_LAYERS})
   add_library(trackdyn_${layer} STATIC ${TRACKDYN_LAYER_${layer}})
   add_library(trackdyn::${layer} ALIAS trackdyn_${layer})
@@ -73,18 +65,21 @@ foreach(layer ${TRACKDYN_LAYERS})
   set_target_properties(trackdyn_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()
 target_link_libraries(trackdyn_io PUBLIC trackdyn_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
-target_link_libraries(trackdyn_contact PUBLIC trackdyn_core)
+target_link_libraries(trackdyn_solver PUBLIC trackdyn_core
+  PRIVATE Boost::headers ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB})
+target_include_directories(trackdyn_solver SYSTEM PRIVATE ${SUNDIALS_INCLUDE_DIR})
+target_link_libraries(trackdyn_terrain PUBLIC trackdyn_core)
+target_link_libraries(trackdyn_contact PUBLIC trackdyn_core trackdyn_terrain)
 # The hot loops (friction per wheel or cell, hull passes) take square roots of sums of squares, never
 # of negative numbers, and nothing reads errno: without errno the square root is one instruction.
 target_compile_options(trackdyn_contact PRIVATE -fno-math-errno)
 target_compile_options(trackdyn_models PRIVATE -fno-math-errno)
 target_link_libraries(trackdyn_driveline PUBLIC trackdyn_core trackdyn_io)
-target_link_libraries(trackdyn_models PUBLIC trackdyn_core trackdyn_contact trackdyn_driveline
-  PRIVATE trackdyn_io Eigen3::Eigen Boost::headers)
-target_link_libraries(trackdyn_solver PUBLIC trackdyn_core
-  PRIVATE Boost::headers ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB})
-target_include_directories(trackdyn_solver SYSTEM PRIVATE ${SUNDIALS_INCLUDE_DIR})
-target_link_libraries(trackdyn_analysis PUBLIC trackdyn_models trackdyn_solver trackdyn_io
+target_link_libraries(trackdyn_models PUBLIC trackdyn_core trackdyn_solver trackdyn_terrain trackdyn_contact
+  trackdyn_driveline PRIVATE Eigen3::Eigen Boost::headers)
+target_link_libraries(trackdyn_scenarios PUBLIC trackdyn_models trackdyn_solver trackdyn_io
+  PRIVATE Eigen3::Eigen Boost::headers)
+target_link_libraries(trackdyn_analysis PUBLIC trackdyn_scenarios trackdyn_models trackdyn_solver trackdyn_io
   PRIVATE Eigen3::Eigen Boost::headers Threads::Threads)
 # Version and git commit for provenance: the commit is read at every build (cheap; the header changes
 # only when the commit does).
@@ -104,8 +99,9 @@ find_program(TRACKDYN_PYTHON_FOR_CHECKS python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/layers.ok
   COMMAND ${TRACKDYN_PYTHON_FOR_CHECKS} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR}
           ${PROJECT_BINARY_DIR}/layers.ok
-  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${TRACKDYN_LAYER_core} ${TRACKDYN_LAYER_io} ${TRACKDYN_LAYER_contact}
-          ${TRACKDYN_LAYER_driveline} ${TRACKDYN_LAYER_models} ${TRACKDYN_LAYER_solver} ${TRACKDYN_LAYER_analysis}
+  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${TRACKDYN_LAYER_core} ${TRACKDYN_LAYER_io} ${TRACKDYN_LAYER_solver}
+          ${TRACKDYN_LAYER_terrain} ${TRACKDYN_LAYER_contact} ${TRACKDYN_LAYER_driveline} ${TRACKDYN_LAYER_models}
+          ${TRACKDYN_LAYER_scenarios} ${TRACKDYN_LAYER_analysis}
   COMMENT "Checking that no layer includes a higher one")
 add_custom_target(check_layers ALL DEPENDS ${PROJECT_BINARY_DIR}/layers.ok)
 foreach(layer ${TRACKDYN_LAYERS})
@@ -192,8 +188,8 @@ if(TRACKDYN_FUZZ)
 endif()
 
 # ---- install / package ----
-install(TARGETS trackdyn trackdyn_core trackdyn_io trackdyn_contact trackdyn_driveline trackdyn_models trackdyn_solver
-  trackdyn_analysis EXPORT trackdynTargets
+install(TARGETS trackdyn trackdyn_core trackdyn_io trackdyn_solver trackdyn_terrain trackdyn_contact trackdyn_driveline
+  trackdyn_models trackdyn_scenarios trackdyn_analysis EXPORT trackdynTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS trackdyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

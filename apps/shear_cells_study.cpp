@@ -13,10 +13,10 @@
 
 #include "cli_checks.hpp"
 #include "cli_common.hpp"
-#include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/contact/shear_cells.hpp"
 #include "trackdyn/core/error.hpp"
-#include "trackdyn/dynamics/cell_maps.hpp"
+#include "trackdyn/analysis/cell_maps.hpp"
 
 namespace trackdyn::cli {
 

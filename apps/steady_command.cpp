@@ -12,9 +12,9 @@
 #include "provenance.hpp"
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/io/yaml.hpp"
-#include "trackdyn/steady/charts.hpp"
-#include "trackdyn/steady/columns.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/charts.hpp"
+#include "trackdyn/models/steady/columns.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 #include "trackdyn/io/files.hpp"
 
 namespace trackdyn::cli {

@@ -15,14 +15,14 @@
 #include "shear_cells_study.hpp"
 #include "steady_command.hpp"
 #include "sweep_command.hpp"
-#include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/analysis/sweep.hpp"
 #include "trackdyn/core/terrain.hpp"
 #include "trackdyn/core/version.hpp"
 #include "trackdyn/core/vehicle.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
 #include "trackdyn/io/yaml.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 #include "trackdyn/io/files.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <map>
 #include <memory>
 
-#include "trackdyn/soft/ride_scenario.hpp"
+#include "trackdyn/scenarios/ride_scenario.hpp"
 
 using namespace trackdyn;
 

@@ -8,7 +8,7 @@
 
 #include "trackdyn/contact/shear_cells.hpp"
 #include "trackdyn/driveline/prescribed.hpp"
-#include "trackdyn/dynamics/simulation.hpp"
+#include "trackdyn/models/planar/simulation.hpp"
 #include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;

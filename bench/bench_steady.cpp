@@ -1,7 +1,7 @@
 // Speed targets of the steady-state analysis (issue: <= 1 us median for one full solve).
 #include <benchmark/benchmark.h>
 
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 #include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;

@@ -9,8 +9,8 @@
 
 #include "trackdyn/analysis/sweep.hpp"
 #include "trackdyn/driveline/cletrac.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
-#include "trackdyn/dynamics/stationary.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
+#include "trackdyn/models/planar/stationary.hpp"
 #include "trackdyn/io/cache.hpp"
 #include "trackdyn/io/yaml.hpp"
 

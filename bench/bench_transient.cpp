@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/analysis/run.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
 #include "trackdyn/io/csv_format.hpp"
-#include "trackdyn/sim/simulator.hpp"
+#include "trackdyn/solver/simulator.hpp"
 #include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;

@@ -11,7 +11,7 @@
 #include <cstring>
 
 #include "trackdyn/core/error.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 
 namespace {
 double number(FuzzedDataProvider& in, double lo, double hi) {

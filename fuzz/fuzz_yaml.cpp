@@ -12,9 +12,9 @@
 #include "trackdyn/core/terrain.hpp"
 #include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/driveline/drive.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
 #include "trackdyn/io/yaml.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 
 #ifndef TRACKDYN_FUZZ_KIND
 #define TRACKDYN_FUZZ_KIND 0

@@ -6,7 +6,7 @@
 
 #include "trackdyn/core/terrain.hpp"
 #include "trackdyn/core/vehicle.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
 
 int main() {
   using namespace trackdyn;

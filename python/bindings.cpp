@@ -14,16 +14,16 @@
 
 #include "cli.hpp"
 #include "trackdyn/analysis/parallel.hpp"
-#include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/analysis/run.hpp"
 #include "trackdyn/core/version.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
 #include "trackdyn/io/cache.hpp"
 #include "trackdyn/io/files.hpp"
 #include "trackdyn/io/json.hpp"
-#include "trackdyn/steady/charts.hpp"
-#include "trackdyn/steady/columns.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/charts.hpp"
+#include "trackdyn/models/steady/columns.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 
 namespace py = pybind11;
 using namespace trackdyn;

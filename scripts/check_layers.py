@@ -1,8 +1,7 @@
 #!/usr/bin/python3
 """Fails (exit 1) when a source or header includes a header of a higher layer.
 
-Layers, lowest first: core, io, contact, driveline, models, solver, analysis, apps. The map from files
-to layers is LAYERS below (first matching prefix wins); docs/architecture.md shows the same table.
+Layers, lowest first: ORDER below; a file's folder is its layer (docs/architecture.md shows the same table).
 Run by the build (target `check_layers`, part of ALL), so a wrong-way include fails the build.
 Usage: check_layers.py SOURCE_DIR [STAMP_FILE]
 """
@@ -10,30 +9,22 @@ import os
 import re
 import sys
 
-ORDER = ["core", "io", "contact", "driveline", "models", "solver", "analysis", "apps"]
-# (path prefix relative to the repository, layer); headers under include/trackdyn/, sources under src/.
-LAYERS = [
-    ("trackdyn/sim/model.hpp", "core"), ("src/sim/model.cpp", "core"),
-    ("trackdyn/sim/", "solver"), ("src/sim/", "solver"),
-    ("trackdyn/core/", "core"), ("src/core/", "core"),
-    ("trackdyn/io/", "io"), ("src/io/", "io"),
-    ("trackdyn/contact/", "contact"), ("src/contact/", "contact"),
-    ("trackdyn/driveline/", "driveline"), ("src/driveline/", "driveline"),
-    ("trackdyn/dynamics/planar_vehicle", "models"), ("src/dynamics/planar_vehicle", "models"),
-    ("trackdyn/dynamics/planar_model", "models"), ("src/dynamics/planar_model", "models"),
-    ("trackdyn/steady/", "models"), ("src/steady/", "models"),
-    ("src/soft/ride_scenario", "analysis"), ("trackdyn/soft/ride_scenario", "analysis"),
-    ("trackdyn/soft/", "models"), ("src/soft/", "models"),
-    ("trackdyn/dynamics/", "analysis"), ("src/dynamics/", "analysis"),
-    ("trackdyn/analysis/", "analysis"), ("src/analysis/", "analysis"),
-    ("apps/", "apps"), ("python/", "apps"),
-]
+ORDER = ["core", "io", "solver", "terrain", "contact", "driveline", "models", "scenarios", "analysis", "apps"]
+# A file's layer is its folder: include/trackdyn/<layer>/... and src/<layer>/... (models/planar, models/ride
+# and models/steady are all the models layer); apps/ and python/ are the apps layer. No per-file exceptions.
+LIBRARY_LAYERS = ORDER[:-1]
+# A model reads no file itself: terrain, contact and model code get plain values from scenarios/.
+NO_FILE_READING = {"terrain", "contact", "models"}
+FILE_READERS = re.compile(r'^\s*#\s*include\s+[<"](fstream|cstdio|trackdyn/io/yaml\.hpp|trackdyn/io/files\.hpp)[>"]')
 
 
 def layer_of(path):
-    for prefix, layer in LAYERS:
-        if path.startswith(prefix) or ("/" + prefix) in ("/" + path):
-            return layer
+    """path: 'trackdyn/<layer>/...' (a header as included), 'src/<layer>/...', 'apps/...' or 'python/...'."""
+    parts = path.split("/")
+    if parts[0] in ("apps", "python"):
+        return "apps"
+    if parts[0] in ("trackdyn", "src") and len(parts) > 2 and parts[1] in LIBRARY_LAYERS:
+        return parts[1]
     return None
 
 
@@ -55,6 +46,8 @@ def main():
                     continue
                 with open(full, encoding="utf-8") as f:
                     for lineno, line in enumerate(f, 1):
+                        if own in NO_FILE_READING and FILE_READERS.match(line):
+                            bad.append(f"{rel}:{lineno}: the {own} layer reads no file (do it in scenarios/)")
                         m = inc.match(line)
                         if not m:
                             continue

@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-#include "trackdyn/sim/model.hpp"
+#include "trackdyn/core/model.hpp"
 
 namespace trackdyn::testing {
 

@@ -10,8 +10,8 @@
 #include "trackdyn/io/cache.hpp"
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/io/yaml.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 #include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "trackdyn/analysis/registry.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/scenarios/registry.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
 #include "trackdyn/io/files.hpp"
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/io/yaml.hpp"

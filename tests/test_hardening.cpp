@@ -13,12 +13,12 @@
 #include "trackdyn/core/terrain.hpp"
 #include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/driveline/drive.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
 #include "trackdyn/io/yaml.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 #include "trackdyn/io/files.hpp"
-#include "trackdyn/soft/ride_scenario.hpp"
-#include "trackdyn/soft/soil.hpp"
+#include "trackdyn/scenarios/ride_scenario.hpp"
+#include "trackdyn/terrain/soil.hpp"
 
 using namespace trackdyn;
 namespace fs = std::filesystem;

@@ -9,14 +9,14 @@
 #include <random>
 #include <sstream>
 
-#include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/analysis/run.hpp"
 #include "trackdyn/contact/bristle.hpp"
 #include "trackdyn/driveline/prescribed.hpp"
-#include "trackdyn/dynamics/cell_maps.hpp"
-#include "trackdyn/dynamics/planar_model.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
-#include "trackdyn/sim/simulator.hpp"
+#include "trackdyn/analysis/cell_maps.hpp"
+#include "trackdyn/models/planar/planar_model.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
+#include "trackdyn/solver/simulator.hpp"
 #include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;

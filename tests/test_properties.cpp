@@ -8,7 +8,7 @@
 #include <random>
 
 #include "trackdyn/contact/track_module.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 
 using namespace trackdyn;
 

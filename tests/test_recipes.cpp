@@ -8,9 +8,9 @@
 #include "trackdyn/contact/contact_model.hpp"
 #include "trackdyn/driveline/drive_model.hpp"
 #include "trackdyn/driveline/prescribed.hpp"
-#include "trackdyn/dynamics/planar_model.hpp"
+#include "trackdyn/models/planar/planar_model.hpp"
 #include "trackdyn/io/files.hpp"
-#include "trackdyn/sim/simulator.hpp"
+#include "trackdyn/solver/simulator.hpp"
 
 using namespace trackdyn;
 

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <numeric>
 
-#include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/contact/track_module.hpp"
 #include "trackdyn/core/error.hpp"
-#include "trackdyn/sim/simulator.hpp"
-#include "trackdyn/soft/ride_scenario.hpp"
+#include "trackdyn/solver/simulator.hpp"
+#include "trackdyn/scenarios/ride_scenario.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::soft;

@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "trackdyn/core/error.hpp"
-#include "trackdyn/soft/road_profile.hpp"
+#include "trackdyn/scenarios/files.hpp"
+#include "trackdyn/terrain/road_profile.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::soft;
@@ -137,17 +138,17 @@ TEST(Road, SeededDeterministicAndSampleMatchesDirectSum) {
 }
 
 TEST(Road, CsvProfile) {
-  const auto r = RoadProfile::from_csv(std::string(TRACKDYN_TEST_DATA_DIR) + "/road_ok.csv");
+  const auto r = read_road_csv(std::string(TRACKDYN_TEST_DATA_DIR) + "/road_ok.csv");
   EXPECT_DOUBLE_EQ(r.height(1.5), 0.02);
   EXPECT_DOUBLE_EQ(r.slope(1.5), 0.02);
   EXPECT_DOUBLE_EQ(r.height(-1.0), 0.0);
   try {
-    (void)RoadProfile::from_csv(std::string(TRACKDYN_TEST_DATA_DIR) + "/road_not_monotonic.csv");
+    (void)read_road_csv(std::string(TRACKDYN_TEST_DATA_DIR) + "/road_not_monotonic.csv");
     ADD_FAILURE();
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.field(), "line 4");
     EXPECT_NE(e.problem().find("strictly increasing"), std::string::npos);
     EXPECT_NE(e.file().find("road_not_monotonic.csv"), std::string::npos);
   }
-  EXPECT_THROW((void)RoadProfile::from_csv("/nonexistent/road.csv"), ConfigError);
+  EXPECT_THROW((void)read_road_csv("/nonexistent/road.csv"), ConfigError);
 }

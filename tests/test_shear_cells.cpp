@@ -20,7 +20,7 @@
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/io/yaml.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::contact;
@@ -764,7 +764,7 @@ track:
 // On the planar model (dynamics::PlanarModel through dynamics::simulate), the bundled M113.
 
 #include "trackdyn/driveline/prescribed.hpp"
-#include "trackdyn/dynamics/simulation.hpp"
+#include "trackdyn/models/planar/simulation.hpp"
 
 namespace {
 
@@ -999,7 +999,7 @@ TEST(ShearCellsPlanar, SteadyTurnsVsTheoreticalRadiusFollowTheFirmGroundTrends) 
 // ---------------------------------------------------------------------------------------------------
 // The bundled scenarios (contact: shear_cells, registry), run through the one integrator layer.
 
-#include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/scenarios/registry.hpp"
 
 namespace {
 
@@ -1124,7 +1124,7 @@ TEST(ShearCellsScenarios, M113SteadyTurnFromEveryContactModel) {
 // Cell maps (trackdyn run --cell-maps): the cells' stresses times their areas add up to the track
 // forces and moments the model reports at the same state, the pressures to the track loads, and no
 // cell exceeds friction; a model without shear cells cannot give maps.
-#include "trackdyn/dynamics/cell_maps.hpp"
+#include "trackdyn/analysis/cell_maps.hpp"
 
 TEST(ShearCellsScenarios, CellMapsSumToTheTrackForces) {
   const auto prep = analysis::prepare_scenario(TRACKDYN_EXAMPLES_DIR "/scenarios/shear_cells_step_steer_10mps.yaml",

@@ -5,8 +5,9 @@
 #include <filesystem>
 
 #include "trackdyn/core/error.hpp"
-#include "trackdyn/soft/soil.hpp"
-#include "trackdyn/soft/track_shoe.hpp"
+#include "trackdyn/scenarios/files.hpp"
+#include "trackdyn/terrain/soil.hpp"
+#include "trackdyn/models/ride/track_shoe.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::soft;

@@ -8,9 +8,9 @@
 #include <numbers>
 
 #include "trackdyn/driveline/prescribed.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
-#include "trackdyn/dynamics/simulation.hpp"
-#include "trackdyn/dynamics/stationary.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
+#include "trackdyn/models/planar/simulation.hpp"
+#include "trackdyn/models/planar/stationary.hpp"
 #include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;

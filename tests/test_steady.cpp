@@ -6,8 +6,8 @@
 #include <limits>
 #include <random>
 
-#include "trackdyn/steady/charts.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/charts.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 #include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;

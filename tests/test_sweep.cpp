@@ -10,7 +10,7 @@
 
 #include "trackdyn/analysis/run.hpp"
 #include "trackdyn/analysis/sweep.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
 #include "trackdyn/io/cache.hpp"
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/io/yaml.hpp"

@@ -15,7 +15,7 @@
 
 #include "trackdyn/contact/track_module.hpp"
 #include "trackdyn/core/error.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 #include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;

@@ -7,8 +7,8 @@
 #include <numbers>
 
 #include "trackdyn/driveline/prescribed.hpp"
-#include "trackdyn/dynamics/scenario.hpp"
-#include "trackdyn/steady/skid_steer.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
+#include "trackdyn/models/steady/skid_steer.hpp"
 #include "trackdyn/io/files.hpp"
 
 using namespace trackdyn;

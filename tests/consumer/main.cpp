@@ -1,5 +1,5 @@
 // Uses the installed library: solves the CVR(T) level-ground turn and checks it against eq. 22.
-#include <trackdyn/steady/skid_steer.hpp>
+#include <trackdyn/models/steady/skid_steer.hpp>
 
 #include <cmath>
 #include <cstdio>

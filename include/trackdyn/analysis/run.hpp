@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/core/variables.hpp"
-#include "trackdyn/sim/simulator.hpp"
+#include "trackdyn/solver/simulator.hpp"
 
 namespace trackdyn::analysis {
 

@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "trackdyn/analysis/registry.hpp"
+#include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/analysis/run.hpp"
 #include "trackdyn/core/schema.hpp"
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "trackdyn/sim/model.hpp"
+#include "trackdyn/core/model.hpp"
 
 namespace trackdyn::io {
 

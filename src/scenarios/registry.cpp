@@ -1,0 +1,153 @@
+// The registries. Adding a contact model, transient model or drive: write its file (the model and a
+// schema'd parameter struct) and add ONE line to the matching list below. Recipe: docs/architecture.md.
+#include "trackdyn/scenarios/registry.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+
+#include "trackdyn/contact/bristle.hpp"
+#include "trackdyn/contact/shear_cells.hpp"
+#include "trackdyn/scenarios/planar_scenario.hpp"
+#include "trackdyn/io/param_block_impl.hpp"
+#include "trackdyn/io/yaml.hpp"
+#include "trackdyn/scenarios/ride_scenario.hpp"
+#include "trackdyn/terrain/soil.hpp"
+
+namespace trackdyn::analysis {
+
+namespace {
+// A contact model without parameters of its own.
+struct NoParams {
+  template <class V>
+  void visit(V&) {}
+};
+
+template <class P, class Build>
+ContactEntry contact_entry(std::string_view name, std::string_view doc, Build build) {
+  return {name, doc, [] { return io::make_block<P>(); },
+          [build](const contact::TrackModuleParams& g, const Vehicle& v, const schema::ParamBlock& p) {
+            return std::shared_ptr<const contact::ContactModel>(build(g, v, io::block_value<P>(p)));
+          }};
+}
+
+template <class Scenario>
+std::vector<schema::DocRow> describe_scenario() {
+  return schema::describe<Scenario>();
+}
+
+// The scenario's rows, then each referenced file's rows under its override prefix.
+template <class Scenario, class... Files>
+std::function<std::vector<schema::DocRow>()> describe_with(std::array<std::string_view, sizeof...(Files)> prefixes) {
+  return [prefixes] {
+    auto rows = schema::describe<Scenario>();
+    std::size_t k = 0;
+    (
+        [&] {
+          for (auto r : schema::describe<Files>()) {
+            r.path = std::string(prefixes[k]) + "." + r.path;
+            rows.push_back(std::move(r));
+          }
+          ++k;
+        }(),
+        ...);
+    return rows;
+  };
+}
+}  // namespace
+
+const std::vector<ContactEntry>& contact_models() {
+  static const std::vector<ContactEntry> list = {
+      contact_entry<NoParams>("track_module",
+                              "track module (Thuvesen 1997): discrete road-wheel loads, anisotropic Coulomb friction "
+                              "regularised below the regularisation speed (stateless)",
+                              [](const contact::TrackModuleParams& g, const Vehicle&, const NoParams&) {
+                                return std::make_shared<contact::TrackModuleContact>(g);
+                              }),
+      contact_entry<contact::BristleParams>(
+          "bristle", "track module with LuGre bristle friction per road wheel: holds a parked vehicle without creep",
+          [](const contact::TrackModuleParams& g, const Vehicle&, const contact::BristleParams& p) {
+            return std::make_shared<contact::BristleContact>(g, p);
+          }),
+      contact_entry<contact::ShearCellsParams>(
+          "shear_cells", "Janosi-Hanamoto shear states on track-shoe cells, transported along the patch: valid at zero belt speed",
+          [](const contact::TrackModuleParams& g, const Vehicle& v, const contact::ShearCellsParams& p) {
+            return contact::make_shear_cells_contact(g, v, p);
+          }),
+  };
+  return list;
+}
+
+std::span<const schema::PolyOption> contact_options() {
+  static const std::vector<schema::PolyOption> options = schema::poly_options(contact_models());
+  return options;
+}
+
+const ContactEntry& contact_model(std::string_view name) {
+  for (const auto& e : contact_models())
+    if (e.name == name) return e;
+  throw ConfigError({}, "contact.model", fmt::format("unknown contact model '{}'", name));
+}
+
+const std::vector<ModelEntry>& models() {
+  static const std::vector<ModelEntry> list = {
+      {"planar", "rigid hull in the ground plane on two contact models, with a drive (Thuvesen 1997)",
+       dynamics::prepare_planar, describe_scenario<dynamics::Scenario>,
+       describe_with<dynamics::Scenario, Vehicle, Terrain>({"vehicle", "terrain"})},
+      {"ride", "half vehicle (hull heave/pitch, road wheels) on soft random terrain with soil memory (Li & Tang 2015)",
+       soft::prepare_ride_scenario, describe_scenario<soft::RideScenario>,
+       describe_with<soft::RideScenario, soft::RideVehicle, soft::Soil>({"vehicle", "soil"})},
+  };
+  return list;
+}
+
+const ModelEntry& model_entry(std::string_view name) {
+  std::string known;
+  for (const auto& e : models()) {
+    if (e.name == name) return e;
+    known += (known.empty() ? "" : ", ") + std::string(e.name);
+  }
+  throw ConfigError({}, "model", fmt::format("unknown model '{}' (known: {})", name, known));
+}
+
+std::string SummaryStat::name() const {
+  switch (kind) {
+    case Kind::MaxAbs: return output + "_max_abs";
+    case Kind::Max: return output + "_max";
+    case Kind::Rms: return output + "_rms";
+    case Kind::Mean: return output + "_mean";
+    case Kind::Final: return output + "_final";
+  }
+  return output;
+}
+
+const ModelEntry& scenario_model(const io::Document& scenario, const std::vector<std::string>& overrides) {
+  std::string model = "planar";
+  for (const auto& kv : overrides)
+    if (kv.rfind("model=", 0) == 0) model = kv.substr(6);
+  if (model == "planar") {
+    const auto reader = io::YamlReader::open(scenario);
+    model = reader.scalar("model", "planar");
+  }
+  try {
+    return model_entry(model);
+  } catch (const ConfigError& e) {
+    throw e.with_file(scenario.label);
+  }
+}
+
+PreparedScenario prepare_scenario(const ModelEntry& model, const io::Document& scenario,
+                                  const std::vector<std::string>& overrides, const PrepareOptions& options) {
+  try {
+    return model.prepare(scenario, overrides, options);
+  } catch (const ConfigError& e) {
+    if (e.file().empty()) throw e.with_file(scenario.label);
+    throw;
+  }
+}
+
+PreparedScenario prepare_scenario(const io::Document& scenario, const std::vector<std::string>& overrides) {
+  return prepare_scenario(scenario_model(scenario, overrides), scenario, overrides);
+}
+
+}  // namespace trackdyn::analysis
