@@ -38,6 +38,12 @@ if(TRACKDYN_HAVE_PYTHON)
   add_test(NAME python.pytest COMMAND ${TRACKDYN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.pytest PROPERTIES TIMEOUT 600 LABELS python ENVIRONMENT
     "TRACKDYN_PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRACKDYN_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples;TRACKDYN_CLI=$<TARGET_FILE:trackdyn_cli>;TRACKDYN_EXPECTED_VERSION=${PROJECT_VERSION};PYTHONDONTWRITEBYTECODE=1")
+  # Every sh, python and yaml block of README.md and the user docs runs (or carries a counted skip marker).
+  if(NOT TRACKDYN_SANITIZE)
+    add_test(NAME docs.code_blocks COMMAND ${TRACKDYN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/doc_blocks.py
+      ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+    set_tests_properties(docs.code_blocks PROPERTIES TIMEOUT 600 LABELS python ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  endif()
   # `pip install --no-build-isolation .` into a temporary venv (--system-site-packages), then import it.
   add_test(NAME python.pip_install COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_test.sh
     ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${TRACKDYN_PYTHON} ${PROJECT_VERSION})
