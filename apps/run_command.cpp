@@ -167,6 +167,13 @@ void write_echo(const OutputDir& out, const analysis::PreparedScenario& prep, co
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // The summary statistics as JSON (null where a statistic has no value).
+// The plausibility warnings of the inputs (also printed to stderr as they are read).
+nlohmann::json warnings_json(const analysis::PreparedScenario& prep) {
+  auto a = nlohmann::json::array();
+  for (const auto& w : prep.warnings) a.push_back(w.text());
+  return a;
+}
+
 nlohmann::json summary_json(const std::vector<analysis::SummaryValue>& values) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& v : values) j[v.name] = v.value ? nlohmann::json(*v.value) : nlohmann::json(nullptr);
@@ -229,6 +236,7 @@ int run_scenario(const RunOptions& o) {
     j["scenario_file"] = o.scenario;
     j["status"] = "impossible";
     j["message"] = prep.impossible;
+    j["warnings"] = warnings_json(prep);
     j["provenance"] = provenance(o.sets);
     if (!o.out_dir.empty()) {
       const OutputDir dir(o.out_dir);
@@ -294,6 +302,7 @@ int run_scenario(const RunOptions& o) {
   j["model"] = std::string(model.name());
   j["status"] = sim::to_string(status);
   j["message"] = message;
+  j["warnings"] = warnings_json(prep);
   j["stable"] = status == sim::Status::Completed;
   j["t_end_s"] = res.t_end;
   auto events = nlohmann::json::array();

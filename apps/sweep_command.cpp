@@ -193,6 +193,11 @@ int run_sweep_command(const SweepOptions& o) {
   j["overrides"] = p.fixed;
   j["cases"] = total;
   j["status_counts"] = counts;
+  // The base scenario's plausibility warnings (every case has them) and how many cases have any.
+  auto warnings = nlohmann::json::array();
+  for (const auto& w : p.base->warnings) warnings.push_back(w.text());
+  j["warnings"] = warnings;
+  j["cases_with_warnings"] = std::count_if(results.begin(), results.end(), [](const auto& r) { return !r.warnings.empty(); });
   auto columns = nlohmann::json::array();
   for (const auto& c : analysis::sweep_columns(p, results))
     columns.push_back({{"name", c.name}, {"unit", c.unit}, {"doc", c.doc}});

@@ -15,6 +15,7 @@
 #include "shear_cells_study.hpp"
 #include "steady_command.hpp"
 #include "sweep_command.hpp"
+#include "trackdyn/analysis/schemas.hpp"
 #include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/analysis/sweep.hpp"
 #include "trackdyn/core/terrain.hpp"
@@ -27,20 +28,24 @@
 
 namespace {
 void add_schema_command(CLI::App& app) {
-  static std::string which, model = "planar";
-  auto* cmd = app.add_subcommand("schema", "print the parameter table (name, type, unit, default, range, meaning)");
-  cmd->add_option("struct", which, "vehicle | terrain | steady-case | scenario | study")
-      ->required()
-      ->check(CLI::IsMember({"vehicle", "terrain", "steady-case", "scenario", "study"}));
-  cmd->add_option("--model", model, "with scenario: the transient model whose scenario schema to print (planar, ride)");
+  static std::string which, model;
+  std::vector<std::string> names;
+  std::string help;
+  for (const auto& e : trackdyn::analysis::schemas()) {
+    names.emplace_back(e.name);
+    help += fmt::format("\n  {:<12} {}", e.name, e.doc);
+  }
+  auto* cmd = app.add_subcommand("schema", "print the parameter table of a file format (name, type, unit, default, range, meaning)");
+  cmd->add_option("format", which, "the format:" + help)->required()->check(CLI::IsMember(names));
+  cmd->add_option("--model", model,
+                  "the transient model (planar, ride) whose format to print: vehicle, scenario, drive... differ between "
+                  "models (default: planar, or the model that has the format)");
   cmd->callback([] {
-    using namespace trackdyn;
-    const auto rows = which == "vehicle"      ? schema::describe<Vehicle>()
-                      : which == "terrain"    ? schema::describe<Terrain>()
-                      : which == "scenario"   ? analysis::model_entry(model).describe()
-                      : which == "study"      ? schema::describe<analysis::Study>()
-                                              : schema::describe<steady::SteadyCase>();
-    fmt::print("{}", schema::markdown_table(rows));
+    try {
+      fmt::print("{}", trackdyn::schema::markdown_table(trackdyn::analysis::describe_schema(which, model)));
+    } catch (const trackdyn::ConfigError& e) {
+      throw trackdyn::cli::UsageError("schema " + which + (model.empty() ? "" : " --model " + model) + ": " + e.problem());
+    }
   });
 }
 
@@ -79,6 +84,13 @@ int trackdyn::cli::run_cli(int argc, char** argv) {
   add_shear_cells_study(app, exit_code);
   add_schema_command(app);
   auto& policy = trackdyn::io::load_policy();
+  // Python calls the tool many times in one process (trackdyn.sweep): --strict and the printing of
+  // warnings hold for this call only.
+  struct RestorePolicy {
+    trackdyn::io::LoadPolicy& p;
+    trackdyn::io::LoadPolicy saved;
+    ~RestorePolicy() { p = saved; }
+  } restore{policy, policy};
   policy.on_warning = [](const trackdyn::schema::Warning& w) { fmt::print(stderr, "trackdyn: warning: {}\n", w.text()); };
   app.add_flag_callback("--strict", [&policy] { policy.strict = true; },
                         "treat warnings (values outside their plausible range) as errors (exit 2)");

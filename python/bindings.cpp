@@ -16,11 +16,13 @@
 #include "trackdyn/analysis/parallel.hpp"
 #include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/analysis/run.hpp"
+#include "trackdyn/analysis/schemas.hpp"
 #include "trackdyn/core/version.hpp"
 #include "trackdyn/scenarios/planar_scenario.hpp"
 #include "trackdyn/io/cache.hpp"
 #include "trackdyn/io/files.hpp"
 #include "trackdyn/io/json.hpp"
+#include "trackdyn/io/yaml.hpp"
 #include "trackdyn/models/steady/charts.hpp"
 #include "trackdyn/models/steady/columns.hpp"
 #include "trackdyn/models/steady/skid_steer.hpp"
@@ -91,8 +93,9 @@ struct RunRecord {
 };
 
 RunRecord run_one(const RunRequest& rq, std::optional<double> output_interval_s,
-                  const std::optional<std::vector<std::string>>& columns) {
+                  const std::optional<std::vector<std::string>>& columns, bool strict) {
   RunRecord r;
+  const io::WarningCollector strict_scope(strict);  // on this (worker) thread: warnings are errors if strict
   r.prep = analysis::prepare_scenario(rq.scenario, rq.overrides);
   if (!r.prep.impossible.empty()) return r;  // a physical status: nothing to simulate
   if (output_interval_s) {
@@ -132,8 +135,15 @@ RunRecord run_one(const RunRequest& rq, std::optional<double> output_interval_s,
   return r;
 }
 
+py::list warning_texts(const std::vector<schema::Warning>& warnings) {
+  py::list out;
+  for (const auto& w : warnings) out.append(w.text());
+  return out;
+}
+
 py::dict record_to_py(RunRecord& r) {
   py::dict out;
+  out["warnings"] = warning_texts(r.prep.warnings);
   out["name"] = r.prep.setup.name;
   out["scenario"] = r.prep.file;
   out["model"] = r.prep.setup.model;
@@ -191,7 +201,7 @@ py::dict record_to_py(RunRecord& r) {
 
 py::list run_batch(const std::vector<io::Document>& scenarios, const std::vector<std::vector<std::string>>& overrides,
                    std::optional<double> output_interval_s, std::optional<std::vector<std::string>> columns,
-                   unsigned threads) {
+                   unsigned threads, bool strict) {
   if (!overrides.empty() && overrides.size() != scenarios.size())
     throw ConfigError({}, "overrides", "expected one override list per scenario");
   // Each worker turns its finished case into Python objects itself, holding the GIL only for that:
@@ -203,13 +213,34 @@ py::list run_batch(const std::vector<io::Document>& scenarios, const std::vector
     const io::CacheScope cache;  // each file parsed once per thread, shared calibrations (as in a sweep)
     analysis::parallel_for(scenarios.size(), threads, [&](std::size_t i) {
       const RunRequest rq{scenarios[i], overrides.empty() ? std::vector<std::string>{} : overrides[i]};
-      RunRecord r = run_one(rq, output_interval_s, columns);
+      RunRecord r = run_one(rq, output_interval_s, columns, strict);
       const py::gil_scoped_acquire gil;
       out[i] = record_to_py(r);
     });
   }
   return out;
 }
+
+// Inputs read on this thread while a `with Loading(strict)` block runs: their plausibility warnings
+// (errors when strict), for the Python functions that read files on the calling thread.
+class PyLoading {
+ public:
+  explicit PyLoading(bool strict) : strict_(strict) {}
+  PyLoading& enter() {
+    collector_.emplace(strict_);
+    return *this;
+  }
+  void exit(const py::object&, const py::object&, const py::object&) {
+    if (collector_) texts_ = collector_->warnings();
+    collector_.reset();
+  }
+  py::list warnings() const { return warning_texts(collector_ ? collector_->warnings() : texts_); }
+
+ private:
+  bool strict_;
+  std::optional<io::WarningCollector> collector_;
+  std::vector<schema::Warning> texts_;
+};
 
 // ---------------------------------------------------------------- the step API
 
@@ -319,12 +350,15 @@ Terrain steady_terrain(const std::optional<io::Document>& doc, std::optional<dou
   if (srr) sets.push_back("specific_rolling_resistance=" + py::repr(py::float_(*srr)).cast<std::string>());
   for (const auto& kv : sets) {
     const auto eq = kv.find('=');
+    std::string implausible;
     try {
       if (eq == std::string::npos) throw ConfigError({}, kv, "expected key=value");
-      schema::set_field(t, kv.substr(0, eq), kv.substr(eq + 1));
+      implausible = schema::set_field(t, kv.substr(0, eq), kv.substr(eq + 1));
     } catch (const ConfigError& e) {
       throw ConfigError(doc ? doc->label + " (overrides)" : "overrides", "terrain." + e.field(), e.problem());
     }
+    if (!implausible.empty())
+      io::report_override_warning(doc ? doc->label : "terrain", "terrain." + kv.substr(0, eq), implausible, nullptr);
   }
   return t;
 }
@@ -415,11 +449,7 @@ py::dict stationary_circle(const io::Document& scenario, const std::vector<std::
 }
 
 py::dict schema_of(const std::string& which, const std::string& model) {
-  if (which == "vehicle") return rows_to_dict(schema::describe<Vehicle>());
-  if (which == "terrain") return rows_to_dict(schema::describe<Terrain>());
-  if (which == "scenario") return rows_to_dict(analysis::model_entry(model).describe());
-  if (which == "steady-case") return rows_to_dict(schema::describe<steady::SteadyCase>());
-  throw ConfigError({}, "schema", "expected vehicle, terrain, scenario or steady-case, got '" + which + "'");
+  return rows_to_dict(analysis::describe_schema(which, model));
 }
 
 int cli_main(std::vector<std::string> args) {
@@ -445,7 +475,12 @@ PYBIND11_MODULE(_trackdyn, m) {
       .def("__repr__", [](const io::Document& d) { return "<trackdyn document " + d.label + ">"; });
 
   m.def("run_batch", &run_batch, py::arg("scenarios"), py::arg("overrides"), py::arg("output_interval_s"),
-        py::arg("columns"), py::arg("threads"));
+        py::arg("columns"), py::arg("threads"), py::arg("strict"));
+  py::class_<PyLoading>(m, "Loading", "with Loading(strict) as w: inputs read on this thread; w.warnings")
+      .def(py::init<bool>(), py::arg("strict"))
+      .def("__enter__", &PyLoading::enter, py::return_value_policy::reference)
+      .def("__exit__", &PyLoading::exit)
+      .def_property_readonly("warnings", &PyLoading::warnings);
   m.def("steady_sweep", &steady_sweep, py::arg("vehicle"), py::arg("steer_ratios"), py::arg("radii_m"),
         py::arg("speed_mps"), py::arg("gradient_deg"), py::arg("acceleration_mps2"), py::arg("available_power_kW"),
         py::arg("terrain"), py::arg("mu"), py::arg("srr"), py::arg("overrides"));
@@ -464,6 +499,11 @@ PYBIND11_MODULE(_trackdyn, m) {
   m.def("load_terrain", [](const io::Document& d, const std::vector<std::string>& o) { return json_to_py(io::to_json(load_terrain(d, o))); },
         py::arg("terrain"), py::arg("overrides"));
   m.def("schema", &schema_of, py::arg("which"), py::arg("model"));
+  m.def("schemas", [] {
+    py::dict d;
+    for (const auto& e : analysis::schemas()) d[py::str(std::string(e.name))] = std::string(e.doc);
+    return d;
+  });
   m.def("models", [] {
     py::dict d;
     for (const auto& e : analysis::models()) d[py::str(std::string(e.name))] = std::string(e.doc);
@@ -514,6 +554,8 @@ PYBIND11_MODULE(_trackdyn, m) {
       .def_property_readonly("output_interval_s", [](const PySimulator& s) { return s.prepared().setup.output_interval_s; },
                              "The scenario's output interval (s).")
       .def_property_readonly("name", [](const PySimulator& s) { return s.prepared().setup.name; }, "The scenario's name.")
+      .def_property_readonly("warnings", [](const PySimulator& s) { return warning_texts(s.prepared().warnings); },
+                             "Plausibility warnings of the scenario's inputs (valid values outside their plausible range).")
       .def_property_readonly("model", [](const PySimulator& s) { return s.prepared().setup.model; },
                              "The transient model ('planar', 'ride', ...).")
       .def_property_readonly("state_variables", [](const PySimulator& s) { return variables(s.prepared().model->state_variables(), false); },

@@ -1,9 +1,39 @@
 """The trackdyn API: thin wrappers over the compiled module that accept paths, dicts and dict overrides."""
+import contextlib as _contextlib
+import warnings as _warnings
+
 from . import _inputs
 from . import _trackdyn as _native
 
 ConfigError = _native.ConfigError
 ScenarioImpossible = _native.ScenarioImpossible
+
+
+class PlausibilityWarning(UserWarning):
+    """A valid input value outside its plausible range, e.g. a gauge of 1600 m (millimetres for metres?).
+
+    Issued through Python's ``warnings`` module by every function that reads inputs (also listed in each
+    result's ``warnings``), so ``python -W error::trackdyn.PlausibilityWarning`` or
+    ``warnings.catch_warnings()`` work; ``strict=True`` (the CLI's ``--strict``) makes it a ConfigError
+    before anything runs.
+    """
+
+
+def _warn(texts, stacklevel=3):
+    seen = set()
+    for text in texts:
+        if text not in seen:
+            seen.add(text)
+            _warnings.warn(text, PlausibilityWarning, stacklevel=stacklevel)
+
+
+@_contextlib.contextmanager
+def _loading(strict):
+    """Inputs read on this thread inside the block: their warnings are issued after it (errors if strict)."""
+    scope = _native.Loading(bool(strict))
+    with scope:
+        yield scope
+    _warn(scope.warnings, stacklevel=5)  # _warn, this generator, contextlib, the API function, its caller
 __version__ = _native.__version__  # the CMake project version
 __git_commit__ = _native.__git_commit__  # the commit built from ("" when not built from a checkout)
 
@@ -12,7 +42,10 @@ _SCENARIO_ARG = """scenario: a scenario file (str or pathlib.Path), or the scena
             Relative file names inside a dict resolve against ``base_dir`` (default: the current folder)."""
 _OVERRIDES_ARG = """overrides: changes applied after reading, by dotted path: a dict such as
             ``{"drive.cletrac.brake_factor": 1.4, "vehicle.cog.x_m": 0.2}``, or ``"path=value"`` strings (as
-            the CLI's ``--set``). ``vehicle.``/``terrain.`` paths go to the scenario's vehicle and terrain."""
+            the CLI's ``--set``). ``vehicle.``/``terrain.`` paths go to the scenario's vehicle and terrain.
+        strict: True turns plausibility warnings (a valid value outside its plausible range) into a
+            ConfigError, as the CLI's ``--strict``; otherwise they are issued as
+            ``trackdyn.PlausibilityWarning`` and listed in the result's ``warnings``."""
 
 
 def _doc(text):
@@ -50,22 +83,26 @@ def _doc(text):
           ``t_end_s``, ``final_state``, ``final_mode``, ``solver`` (steps, rhs_evaluations);
           ``name``, ``scenario`` (its file or "<dict>"), ``model``, ``report`` (calibration lines);
           ``inputs``: the validated scenario, vehicle and terrain (and calibration) as dicts;
-          ``overrides``: the overrides as "path=value" strings.
+          ``overrides``: the overrides as "path=value" strings;
+          ``warnings``: the plausibility warnings of the inputs (also issued as PlausibilityWarning).
 
     Raises:
         ConfigError (a ValueError): bad input, naming the file (or "<dict>") and the dotted field.
 
     The GIL is released while the scenario is prepared and simulated.
     """)
-def run(scenario, overrides=None, *, output_interval_s=None, columns=None, base_dir=None):
+def run(scenario, overrides=None, *, output_interval_s=None, columns=None, base_dir=None, strict=False):
     doc = _inputs.document(scenario, "scenario", base_dir=base_dir)
     ov = _inputs.overrides(overrides)
-    r = _native.run_batch([doc], [ov], output_interval_s, None if columns is None else list(columns), 1)[0]
+    r = _native.run_batch([doc], [ov], output_interval_s, None if columns is None else list(columns), 1,
+                          bool(strict))[0]
     r["overrides"] = ov
+    _warn(r["warnings"])
     return r
 
 
-def run_batch(scenarios, overrides_list=None, *, threads=None, output_interval_s=None, columns=None, base_dir=None):
+def run_batch(scenarios, overrides_list=None, *, threads=None, output_interval_s=None, columns=None, base_dir=None,
+              strict=False):
     """Run many transient scenarios on C++ threads; results in input order, identical to running them one by one.
 
     Args:
@@ -76,6 +113,8 @@ def run_batch(scenarios, overrides_list=None, *, threads=None, output_interval_s
         threads: worker threads (default None: all cores). The results do not depend on it.
         output_interval_s, columns, base_dir: as for ``run``; ``columns`` keeps memory small for large
             batches and computes only what is kept (e.g. ``columns=["yaw_rate_radps"]``).
+        strict: True makes plausibility warnings ConfigErrors (the CLI's ``--strict``); otherwise each
+            distinct warning is issued once as PlausibilityWarning and listed in its results' ``warnings``.
 
     Returns:
         list of result dicts as returned by ``run``.
@@ -97,9 +136,10 @@ def run_batch(scenarios, overrides_list=None, *, threads=None, output_interval_s
         if len(ov) != len(docs):
             raise ValueError(f"overrides_list: expected {len(docs)} entries (one per scenario), got {len(ov)}")
     results = _native.run_batch(docs, ov, output_interval_s, None if columns is None else list(columns),
-                                0 if threads is None else int(threads))
+                                0 if threads is None else int(threads), bool(strict))
     for i, r in enumerate(results):
         r["overrides"] = ov[i] if ov else []
+    _warn([w for r in results for w in r["warnings"]])
     return results
 
 
@@ -144,7 +184,7 @@ def _table_from_csv(path, columns):
     return table
 
 
-def sweep(study, *, out=None, threads=0, plot=False):
+def sweep(study, *, out=None, threads=0, plot=False, strict=False):
     """Run a sweep study (as ``trackdyn sweep STUDY.yaml``: a grid, list or Latin hypercube over any
     ``--set`` path; format in docs/sweep.md) and return its table.
 
@@ -154,6 +194,8 @@ def sweep(study, *, out=None, threads=0, plot=False):
             removed afterwards).
         threads: worker threads (0 or None: every core). The table does not depend on it.
         plot: also write the summary plots into ``out`` (needs ``out``).
+        strict: plausibility warnings are errors (the CLI's ``--strict``); otherwise the base scenario's
+            are issued as PlausibilityWarning (each case's are in the table's ``warnings`` column).
 
     Returns:
         dict with
@@ -184,6 +226,8 @@ def sweep(study, *, out=None, threads=0, plot=False):
             argv += ["--threads", int(threads)]
         if plot:
             argv.append("--plot")
+        if strict:
+            argv.append("--strict")
         rc, err = _cli_capturing_stderr(argv)
         if rc == 2:
             raise ConfigError(err.strip() or "trackdyn sweep: bad input")
@@ -192,6 +236,7 @@ def sweep(study, *, out=None, threads=0, plot=False):
         with open(os.path.join(folder, "sweep.json")) as f:
             meta = json.load(f)
         columns = meta.get("columns", [])
+        _warn(meta.get("warnings", []))
         return {
             "table": _table_from_csv(os.path.join(folder, meta.get("results_file", "sweep.csv")), columns),
             "units": {c["name"]: c["unit"] for c in columns},
@@ -199,6 +244,7 @@ def sweep(study, *, out=None, threads=0, plot=False):
             "status_counts": meta.get("status_counts", {}),
             "wall_s": meta.get("wall_s"),
             "study": meta.get("study"),
+            "warnings": meta.get("warnings", []),
             "json": meta,
         }
     finally:
@@ -207,7 +253,7 @@ def sweep(study, *, out=None, threads=0, plot=False):
 
 
 def steady_sweep(vehicle, steer_ratios=None, radii_m=None, *, speed_mps=1.0, gradient_deg=0.0, acceleration_mps2=0.0,
-                 available_power_kW=None, terrain=None, mu=None, srr=None, overrides=None):
+                 available_power_kW=None, terrain=None, mu=None, srr=None, overrides=None, strict=False):
     """Steady-state low-speed skid steer (Merritt/Steeds RMCS method; Purdy & Wormell 2004): one case per value.
 
     Args:
@@ -222,22 +268,25 @@ def steady_sweep(vehicle, steer_ratios=None, radii_m=None, *, speed_mps=1.0, gra
         mu: friction coefficient (-), replacing the terrain's.
         srr: specific rolling resistance (-), replacing the terrain's.
         overrides: ``vehicle.<path>`` / ``terrain.<path>`` changes (dict or "path=value" strings).
+        strict: plausibility warnings are errors (the CLI's ``--strict``), else PlausibilityWarnings.
 
     Returns:
         dict: one numpy array per column of steady.csv (``units`` and ``docs`` give each column's unit and
         meaning, e.g. ``radius_m`` in m, ``torque_outer_Nm`` in N m, ``power_regenerative_W`` in W);
         cases that are not ok hold NaN (their requested steer ratio or radius stays); ``status`` and
         ``message`` per case; ``beyond_low_speed_validity`` (lateral acceleration > 3 m/s^2);
-        ``geometric_ratio`` C/L; the validated ``vehicle`` and ``terrain``.
+        ``geometric_ratio`` C/L; the validated ``vehicle`` and ``terrain``; ``warnings``.
     """
     def values(x):
         return [] if x is None else [float(v) for v in (x if hasattr(x, "__iter__") else [x])]
     power = None if available_power_kW is None else float(available_power_kW)
-    r = _native.steady_sweep(
-        _inputs.document(vehicle, "vehicle"), values(steer_ratios), values(radii_m), float(speed_mps),
-        float(gradient_deg), float(acceleration_mps2), power,
-        None if terrain is None else _inputs.document(terrain, "terrain"), None if mu is None else float(mu),
-        None if srr is None else float(srr), _inputs.overrides(overrides))
+    with _loading(strict) as scope:
+        r = _native.steady_sweep(
+            _inputs.document(vehicle, "vehicle"), values(steer_ratios), values(radii_m), float(speed_mps),
+            float(gradient_deg), float(acceleration_mps2), power,
+            None if terrain is None else _inputs.document(terrain, "terrain"), None if mu is None else float(mu),
+            None if srr is None else float(srr), _inputs.overrides(overrides))
+        r["warnings"] = scope.warnings
     r["case"] = {"speed_mps": float(speed_mps), "gradient_deg": float(gradient_deg),
                  "acceleration_mps2": float(acceleration_mps2), "available_power_kW": power}
     return r
@@ -256,9 +305,10 @@ def steady_sweep(vehicle, steer_ratios=None, radii_m=None, *, speed_mps=1.0, gra
         ``engine_torque_Nm`` (N m), ..., ``status`` ("stable", "unstable", "beyond_friction_limit", ...) and
         ``reason`` (empty when stable).
     """)
-def stationary_circle(scenario, overrides=None, *, base_dir=None):
-    return _native.stationary_circle(_inputs.document(scenario, "scenario", base_dir=base_dir),
-                                     _inputs.overrides(overrides))
+def stationary_circle(scenario, overrides=None, *, base_dir=None, strict=False):
+    with _loading(strict):
+        return _native.stationary_circle(_inputs.document(scenario, "scenario", base_dir=base_dir),
+                                         _inputs.overrides(overrides))
 
 
 @_doc("""The output columns a run of this scenario returns (and writes to timeseries.csv).
@@ -270,8 +320,9 @@ def stationary_circle(scenario, overrides=None, *, base_dir=None):
     Returns:
         list of {name, unit, doc}, ``t_s`` first.
     """)
-def columns(scenario, overrides=None, *, base_dir=None):
-    return _native.columns(_inputs.document(scenario, "scenario", base_dir=base_dir), _inputs.overrides(overrides))
+def columns(scenario, overrides=None, *, base_dir=None, strict=False):
+    with _loading(strict):
+        return _native.columns(_inputs.document(scenario, "scenario", base_dir=base_dir), _inputs.overrides(overrides))
 
 
 @_doc("""The inputs of this scenario's model that ``Simulator.set_input`` can change during a run.
@@ -283,8 +334,9 @@ def columns(scenario, overrides=None, *, base_dir=None):
     Returns:
         list of {name, unit, doc} (e.g. belt speeds in m/s for prescribed-speed drives).
     """)
-def input_variables(scenario, overrides=None, *, base_dir=None):
-    return _native.inputs(_inputs.document(scenario, "scenario", base_dir=base_dir), _inputs.overrides(overrides))
+def input_variables(scenario, overrides=None, *, base_dir=None, strict=False):
+    with _loading(strict):
+        return _native.inputs(_inputs.document(scenario, "scenario", base_dir=base_dir), _inputs.overrides(overrides))
 
 
 @_doc("""Read and validate a scenario (and its vehicle and terrain) without running it.
@@ -297,32 +349,47 @@ def input_variables(scenario, overrides=None, *, base_dir=None):
         dict with ``scenario``, ``vehicle``, ``terrain`` (and ``stationary_calibration`` when the scenario
         has one): every field with its value, in the units of ``schema()``.
     """)
-def load_scenario(scenario, overrides=None, *, base_dir=None):
-    return _native.scenario_inputs(_inputs.document(scenario, "scenario", base_dir=base_dir),
-                                   _inputs.overrides(overrides))
+def load_scenario(scenario, overrides=None, *, base_dir=None, strict=False):
+    with _loading(strict):
+        return _native.scenario_inputs(_inputs.document(scenario, "scenario", base_dir=base_dir),
+                                       _inputs.overrides(overrides))
 
 
-def load_vehicle(vehicle, overrides=None):
+def load_vehicle(vehicle, overrides=None, *, strict=False):
     """Read and validate a vehicle (file path or dict) with optional overrides; every field as a dict.
 
     Units are those of the field names (``mass_kg`` in kg, ``track.gauge_m`` in m; see ``schema("vehicle")``).
-    Overrides use the vehicle's own paths (``{"track.gauge_m": 1.8}``).
+    Overrides use the vehicle's own paths (``{"track.gauge_m": 1.8}``). Values outside their plausible
+    range are PlausibilityWarnings (ConfigErrors with ``strict=True``).
     """
-    return _native.load_vehicle(_inputs.document(vehicle, "vehicle"), _inputs.overrides(overrides))
+    with _loading(strict):
+        return _native.load_vehicle(_inputs.document(vehicle, "vehicle"), _inputs.overrides(overrides))
 
 
-def load_terrain(terrain, overrides=None):
+def load_terrain(terrain, overrides=None, *, strict=False):
     """Read and validate a terrain (file path or dict) with optional overrides; every field as a dict."""
-    return _native.load_terrain(_inputs.document(terrain, "terrain"), _inputs.overrides(overrides))
+    with _loading(strict):
+        return _native.load_terrain(_inputs.document(terrain, "terrain"), _inputs.overrides(overrides))
 
 
-def schema(which, model="planar"):
-    """The parameter table of "vehicle", "terrain", "steady-case" or "scenario" (of ``model``).
+def schema(which, model=None):
+    """The parameter table of a file format, as ``trackdyn schema WHICH [--model MODEL]`` prints it.
+
+    Args:
+        which: "vehicle", "terrain", "soil", "scenario", "study", "steady-case", "drive", "contact",
+            "ground" (or "road"); ``trackdyn.schemas()`` lists them.
+        model: the transient model ("planar", "ride"): vehicle, scenario, drive... differ between models
+            (default: planar, or the model that has the format, e.g. ride for "soil").
 
     Returns:
-        {dotted path: {type, unit, default, range, plausible, doc}}: the same table as ``trackdyn schema``.
+        {dotted path: {type, unit, default, range, plausible, doc}}.
     """
-    return _native.schema(which, model)
+    return _native.schema(which, model or "")
+
+
+def schemas():
+    """The formats ``schema()`` and ``trackdyn schema`` describe: {name: what it is}."""
+    return _native.schemas()
 
 
 def models():
@@ -362,15 +429,18 @@ class Simulator(_native.Simulator):
         scenario: a scenario file (str or pathlib.Path) or dict (see ``trackdyn.run``).
         overrides: dict or "path=value" strings (see ``trackdyn.run``).
         base_dir: folder for relative file names inside a dict scenario.
+        strict: plausibility warnings are errors (the CLI's ``--strict``), else PlausibilityWarnings
+            (also in ``warnings``).
 
     Raises:
         ConfigError: bad input. ScenarioImpossible (a RuntimeError): the scenario cannot run for a physical
         reason found while preparing it (e.g. no stationary circle for its calibration).
     """
 
-    def __init__(self, scenario, overrides=None, *, base_dir=None):
+    def __init__(self, scenario, overrides=None, *, base_dir=None, strict=False):
         """Prepare the scenario (file or dict, with overrides); call initialize() before advancing."""
-        super().__init__(_inputs.document(scenario, "scenario", base_dir=base_dir), _inputs.overrides(overrides))
+        with _loading(strict):
+            super().__init__(_inputs.document(scenario, "scenario", base_dir=base_dir), _inputs.overrides(overrides))
 
     def __repr__(self):
         return f"<trackdyn.Simulator {self.name!r} ({self.model}) t = {self.time:g} s, {self.status}>"

@@ -17,6 +17,7 @@
 #include "trackdyn/analysis/parallel.hpp"
 #include "trackdyn/io/cache.hpp"
 #include "trackdyn/io/csv_format.hpp"
+#include "trackdyn/io/files.hpp"
 #include "trackdyn/io/json.hpp"
 #include "trackdyn/io/yaml.hpp"
 
@@ -143,7 +144,9 @@ void Study::check(const schema::Context& ctx) const {
       ctx.fail(fmt::format("set[{}]", i), "expected path=value, got '" + set[i] + "'");
 }
 
-Study load_study(const std::string& path) { return io::load_yaml_file<Study>(path); }
+Study load_study(const std::string& path) {
+  return io::expecting(path, "study", [&] { return io::load_yaml_file<Study>(path); });
+}
 
 std::vector<std::vector<std::string>> study_cases(const Study& s, long long max_cases) {
   schema::validate(s);  // a Study made in code gets the checks of a file's
@@ -240,13 +243,9 @@ SweepPlan plan_sweep(const std::string& study_file, const std::vector<std::strin
       plan.parameter_rows.push_back(*it);
       continue;
     }
-    // A hint: parameters whose last part is the same (cog_height_m -> vehicle.cog_height_m).
-    const std::string leaf = path.substr(path.rfind('.') == std::string::npos ? 0 : path.rfind('.') + 1);
-    std::string hint;
-    for (const auto& r : rows)
-      if (r.path.size() >= leaf.size() && r.path.compare(r.path.size() - leaf.size(), leaf.size(), leaf) == 0 &&
-          (r.path.size() == leaf.size() || r.path[r.path.size() - leaf.size() - 1] == '.'))
-        hint += (hint.empty() ? "" : ", ") + r.path;
+    std::vector<std::string> known;
+    for (const auto& r : rows) known.push_back(r.path);
+    const std::string hint = schema::suggest(path, known);
     throw ConfigError(study_file, fmt::format("parameters[{}].path", i),
                       fmt::format("'{}' is not a parameter of the {} model's scenarios{} (list: trackdyn schema scenario "
                                   "--model {}, vehicle, terrain)",
@@ -281,6 +280,7 @@ CaseResult run_case(const SweepPlan& plan, std::size_t i) {
     return r;
   }
   r.prepare_s = seconds_since(t0);
+  for (const auto& w : prep.warnings) r.warnings += (r.warnings.empty() ? "" : "; ") + w.text();
   if (!prep.impossible.empty()) {
     r.status = CaseStatus::Impossible;
     r.message = prep.impossible;
@@ -440,6 +440,7 @@ std::vector<SweepColumn> sweep_columns(const SweepPlan& plan, const std::vector<
   }
   c.push_back({"status", "-", "completed | unstable | integrator_failed | impossible | bad_input"});
   c.push_back({"message", "-", "why the case is not completed (empty when it is)"});
+  c.push_back({"warnings", "-", "plausibility warnings of the case's inputs: valid values outside their plausible range (empty: none)"});
   c.push_back({"t_end_s", "s", "time the run reached"});
   c.push_back({"unstable", "-", "1 when the model's monitor judged the run unstable (spin-out, ...), else 0"});
   c.push_back({"unstable_since_s", "s", "first time the instability limit was exceeded (empty: never)"});
@@ -488,6 +489,8 @@ std::string sweep_csv(const SweepPlan& plan, const std::vector<CaseResult>& resu
     out += to_string(r.status);
     out += ',';
     put_text(out, r.message);
+    out += ',';
+    put_text(out, r.warnings);
     const bool ran = r.status != CaseStatus::BadInput && r.status != CaseStatus::Impossible;
     out += ',';
     if (ran) put_number(out, r.t_end_s);
@@ -601,6 +604,7 @@ std::string pack_results(const std::vector<CaseResult>& results) {
     p.raw(static_cast<std::uint64_t>(r.index));
     p.raw(static_cast<std::int32_t>(r.status));
     p.text(r.message);
+    p.text(r.warnings);
     p.raw(r.t_end_s);
     p.raw(static_cast<char>(r.unstable));
     p.raw(static_cast<char>(r.unstable_since_s.has_value()));
@@ -640,6 +644,7 @@ std::vector<CaseResult> unpack_results(std::string_view bytes) {
       }
     if (!known) throw std::runtime_error(fmt::format("case results: unknown status {}", status));
     r.message = u.text();
+    r.warnings = u.text();
     r.t_end_s = u.raw<double>();
     r.unstable = u.raw<char>() != 0;
     const bool since = u.raw<char>() != 0;

@@ -2,11 +2,53 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 
 namespace trackdyn::schema {
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string suggest(std::string_view path, const std::vector<std::string>& known) {
+  const auto leaf = [](std::string_view p) { return p.substr(p.rfind('.') == std::string_view::npos ? 0 : p.rfind('.') + 1); };
+  std::vector<std::string> hits;
+  // A known path that ends with the whole of `path` (a missing prefix), then one with the same last part.
+  for (const auto& k : known)
+    if (k.size() > path.size() && k.ends_with(path) && k[k.size() - path.size() - 1] == '.') hits.push_back(k);
+  if (hits.empty())
+    for (const auto& k : known)
+      if (leaf(k) == leaf(path) && k != path) hits.push_back(k);
+  if (hits.empty()) {
+    const std::size_t limit = std::max<std::size_t>(2, path.size() / 5);
+    std::size_t best = limit + 1;
+    for (const auto& k : known) {
+      const std::size_t d = edit_distance(path, k);
+      if (d < best) best = d, hits.assign(1, k);
+      else if (d == best) hits.push_back(k);
+    }
+  }
+  std::string out;
+  for (std::size_t i = 0; i < hits.size() && i < 4; ++i) out += (i ? ", " : "") + hits[i];
+  return out;
+}
+
+std::string no_such_parameter(std::string_view path, const std::vector<std::string>& known, std::string_view where) {
+  const std::string hint = suggest(path, known);
+  return std::string(kNoSuchParameter) + " (" + (hint.empty() ? "" : "did you mean " + hint + "?; ") +
+         "every parameter: " + std::string(where) + ")";
+}
 
 namespace {
 std::string num(double x) {

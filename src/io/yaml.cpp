@@ -22,19 +22,6 @@ struct Level {
   std::set<std::string> used;
 };
 
-// Levenshtein distance for "did you mean" hints on unknown keys.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 std::string scalar_text(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : std::string("<") + (n.IsSequence() ? "list" : "mapping") + ">"; }
 
 double to_double(const YAML::Node& n, const std::string& path, const schema::Spec& spec) {
@@ -52,6 +39,30 @@ double to_double(const YAML::Node& n, const std::string& path, const schema::Spe
 LoadPolicy& load_policy() {
   static LoadPolicy policy;
   return policy;
+}
+
+namespace {
+std::vector<WarningCollector*>& collectors() {
+  thread_local std::vector<WarningCollector*> stack;
+  return stack;
+}
+}  // namespace
+
+WarningCollector::WarningCollector(bool strict) : strict_(strict) { collectors().push_back(this); }
+WarningCollector::~WarningCollector() {
+  auto& s = collectors();
+  if (const auto it = std::find(s.begin(), s.end(), this); it != s.end()) s.erase(it);
+}
+void WarningCollector::report(const schema::Warning& w) {
+  const std::string text = w.text();
+  for (auto* c : collectors())
+    if (std::none_of(c->warnings_.begin(), c->warnings_.end(), [&](const schema::Warning& x) { return x.text() == text; }))
+      c->warnings_.push_back(w);
+}
+bool strict_loading() {
+  if (load_policy().strict) return true;
+  const auto& s = collectors();
+  return std::any_of(s.begin(), s.end(), [](const WarningCollector* c) { return c->strict_; });
 }
 
 namespace {
@@ -213,8 +224,9 @@ struct YamlReader::Impl {
   void plausible(double v, const std::string& p, const schema::Spec& spec) {
     auto why = schema::plausibility_violation(v, spec);
     if (why.empty()) return;
-    if (load_policy().strict) throw ConfigError({}, p, why + ", an error with --strict");
+    if (strict_loading()) throw ConfigError({}, p, why + ", an error with --strict");
     schema::Warning w{label, p, why};
+    WarningCollector::report(w);
     if (load_policy().on_warning && !reported) load_policy().on_warning(w);
     warnings.push_back(std::move(w));
   }
@@ -254,7 +266,7 @@ struct YamlReader::Impl {
       std::string hint;
       std::size_t best = 3;
       for (const auto& k : l.used)
-        if (auto d = edit_distance(key, k); d < best) best = d, hint = k;
+        if (auto d = schema::edit_distance(key, k); d < best) best = d, hint = k;
       throw ConfigError({}, path.at(key), "unknown field" + (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)"));
     }
   }
@@ -303,7 +315,7 @@ YamlReader YamlReader::from_file(const std::string& path) {
   const auto size = std::filesystem::file_size(path, ec);
   const auto mtime = ec ? std::filesystem::file_time_type() : std::filesystem::last_write_time(path, ec);
   const auto identity = [&] {
-    return fmt::format("{}\n{}\n{}\n{}{}", path, size, mtime.time_since_epoch().count(), load_policy().strict ? 's' : '-',
+    return fmt::format("{}\n{}\n{}\n{}{}", path, size, mtime.time_since_epoch().count(), strict_loading() ? 's' : '-',
                        load_policy().max_file_bytes);
   };
   if (const auto it = cache.files.find(path); !ec && it != cache.files.end() && it->second.size == size &&
@@ -517,8 +529,9 @@ bool YamlReader::has_group(std::string_view name, bool) const {
 void report_override_warning(const std::string& label, const std::string& path, const std::string& why,
                              std::vector<schema::Warning>* warnings) {
   const std::string file = label + " (--set)";
-  if (load_policy().strict) throw ConfigError(file, path, why + ", an error with --strict");
+  if (strict_loading()) throw ConfigError(file, path, why + ", an error with --strict");
   schema::Warning w{file, path, why};
+  WarningCollector::report(w);
   if (load_policy().on_warning)
     cached<bool>("override warning\n" + file + "\n" + path, [&] {
       load_policy().on_warning(w);

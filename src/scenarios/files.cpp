@@ -7,16 +7,17 @@
 #include <fmt/format.h>
 
 #include "trackdyn/core/error.hpp"
+#include "trackdyn/io/files.hpp"
 #include "trackdyn/io/yaml.hpp"
 
 namespace trackdyn::soft {
 
 Soil load_soil(const std::string& path, const std::vector<std::string>& overrides) {
-  return io::load_yaml_file<Soil>(path, overrides);
+  return io::expecting(path, "soil", [&] { return io::load_yaml_file<Soil>(path, overrides); });
 }
 
 RideVehicle load_ride_vehicle(const std::string& path, const std::vector<std::string>& overrides) {
-  return io::load_yaml_file<RideVehicle>(path, overrides);
+  return io::expecting(path, "ride vehicle", [&] { return io::load_yaml_file<RideVehicle>(path, overrides); });
 }
 
 RoadProfile read_road_csv(const std::string& path) {

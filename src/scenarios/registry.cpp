@@ -9,6 +9,7 @@
 #include "trackdyn/contact/bristle.hpp"
 #include "trackdyn/contact/shear_cells.hpp"
 #include "trackdyn/scenarios/planar_scenario.hpp"
+#include "trackdyn/io/files.hpp"
 #include "trackdyn/io/param_block_impl.hpp"
 #include "trackdyn/io/yaml.hpp"
 #include "trackdyn/scenarios/ride_scenario.hpp"
@@ -139,10 +140,31 @@ const ModelEntry& scenario_model(const io::Document& scenario, const std::vector
 PreparedScenario prepare_scenario(const ModelEntry& model, const io::Document& scenario,
                                   const std::vector<std::string>& overrides, const PrepareOptions& options) {
   try {
-    return model.prepare(scenario, overrides, options);
+    const io::WarningCollector collect;
+    PreparedScenario p = model.prepare(scenario, overrides, options);
+    p.warnings = collect.warnings();
+    if (!p.impossible.empty() && !p.warnings.empty()) {
+      // The likelier cause of an impossible result is then an input typed in the wrong unit.
+      std::string list;
+      for (const auto& w : p.warnings) list += (list.empty() ? "" : "; ") + w.field + ": " + w.message;
+      p.impossible += " (check the implausible input" + std::string(p.warnings.size() > 1 ? "s" : "") + " first: " + list + ")";
+    }
+    return p;
   } catch (const ConfigError& e) {
-    if (e.file().empty()) throw e.with_file(scenario.label);
-    throw;
+    if (e.problem().starts_with(schema::kNoSuchParameter)) {
+      // An override's path: the hint from every path an override of this model may address (a
+      // scenario's `cog.height_m` -> vehicle.cog.height_m), as a study file's parameter gets.
+      for (const auto& kv : overrides) {
+        const std::string key = kv.substr(0, kv.find('='));
+        if (key != e.field() && !key.ends_with("." + e.field())) continue;
+        std::vector<std::string> known;
+        for (const auto& r : model.describe_overrides()) known.push_back(r.path);
+        throw ConfigError(e.file().empty() ? scenario.label : e.file(), key,
+                          schema::no_such_parameter(key, known, "trackdyn schema scenario --model " + std::string(model.name)));
+      }
+    }
+    if (e.file().empty()) throw io::wrong_kind(scenario, "scenario", e.with_file(scenario.label));
+    throw io::wrong_kind(scenario, "scenario", e);
   }
 }
 

@@ -117,6 +117,7 @@ struct CaseResult {
   std::size_t index = 0;
   CaseStatus status = CaseStatus::BadInput;
   std::string message;
+  std::string warnings;  // the case's plausibility warnings ("; " between them), empty when none
   double t_end_s = 0.0;
   bool unstable = false;
   std::optional<double> unstable_since_s;

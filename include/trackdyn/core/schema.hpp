@@ -535,6 +535,17 @@ void validate(const T& value) {
 // must tell an unknown path from a bad value, e.g. a sweep, test for it).
 inline constexpr std::string_view kNoSuchParameter = "no such parameter";
 
+// Levenshtein distance (for "did you mean" hints).
+std::size_t edit_distance(std::string_view a, std::string_view b);
+// The "did you mean" of a mistyped dotted path among `known`: the paths ending in the same last part
+// (cog.height_m -> vehicle.cog.height_m), else the closest by edit distance (at most 2, or a fifth of
+// the path's length: vehicle.cog.heigth_m -> vehicle.cog.height_m). Empty when none is close; else
+// "vehicle.cog.height_m" or "a, b" (at most 4). One rule for --set, study files and Python overrides.
+std::string suggest(std::string_view path, const std::vector<std::string>& known);
+// The problem for an unknown override path: "no such parameter (did you mean X?; every parameter:
+// `where`)", `where` telling how to list them (e.g. "trackdyn schema scenario --model planar").
+std::string no_such_parameter(std::string_view path, const std::vector<std::string>& known, std::string_view where);
+
 // Applies `path=value`; throws ConfigError naming the path if unknown or invalid. Returns why the value
 // is implausible (outside the field's plausible range), empty if it is not.
 template <class T>
@@ -545,12 +556,7 @@ std::string set_field(T& value, const std::string& path, const std::string& text
     T copy = value;
     Setter c(path, text, true);
     copy.visit(c);
-    std::string known;
-    for (const auto& k : c.known_paths) {
-      if (!known.empty()) known += ", ";
-      known += k;
-    }
-    throw ConfigError({}, path, std::string(kNoSuchParameter) + " (known: " + known + ")");
+    throw ConfigError({}, path, no_such_parameter(path, c.known_paths, "trackdyn schema"));
   }
   validate(value);
   return s.plausibility();

@@ -10,6 +10,27 @@
 
 namespace trackdyn {
 
+namespace io {
+// The kinds of file a user writes, told apart by their top-level keys: "vehicle" (steady state and
+// the planar model), "ride vehicle", "terrain", "soil", "scenario", "study"; "" when none fits (or
+// the document cannot be read).
+std::string document_kind(const Document& doc);
+// When `doc` looks like another kind of file than `expected` and `e` is an error at its top level (a
+// missing or unknown field): the error to raise instead, naming what the file is, what to do with it
+// and the format expected, e.g. "v20t.yaml: is a vehicle file, not a scenario: `trackdyn steady
+// v20t.yaml -n 2`, or name it in a scenario's `vehicle:`". Otherwise returns `e`.
+ConfigError wrong_kind(const Document& doc, const std::string& expected, const ConfigError& e);
+// Runs load(); a ConfigError from it goes through wrong_kind(doc, expected, ...).
+template <class F>
+auto expecting(const Document& doc, const std::string& expected, F&& load) -> decltype(load()) {
+  try {
+    return load();
+  } catch (const ConfigError& e) {
+    throw wrong_kind(doc, expected, e);
+  }
+}
+}  // namespace io
+
 // `doc` is a file path or an io::Document (e.g. text in memory).
 Vehicle load_vehicle(const io::Document& doc, const std::vector<std::string>& overrides = {});
 Terrain load_terrain(const io::Document& doc, const std::vector<std::string>& overrides = {});

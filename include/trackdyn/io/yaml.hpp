@@ -29,6 +29,29 @@ struct LoadPolicy {
 // The process-wide policy (the CLI sets it from --strict and --max-yaml-bytes).
 LoadPolicy& load_policy();
 
+// Collects every plausibility warning reported on this thread while it is alive: values of files
+// (also of a file read before from io/cache.hpp's caches, whose LoadPolicy::on_warning is not
+// repeated) and of overrides. Collectors nest; each receives every warning once. A strict collector
+// makes warnings on this thread ConfigErrors while it lives, as LoadPolicy::strict does for the
+// process (Python's strict=True). Create and destroy on the same thread, innermost first.
+class WarningCollector {
+ public:
+  explicit WarningCollector(bool strict = false);
+  ~WarningCollector();
+  WarningCollector(const WarningCollector&) = delete;
+  WarningCollector& operator=(const WarningCollector&) = delete;
+  const std::vector<schema::Warning>& warnings() const { return warnings_; }
+  // Passes `w` to every collector alive on this thread (each keeps one copy of a warning's text).
+  static void report(const schema::Warning& w);
+
+ private:
+  bool strict_;
+  std::vector<schema::Warning> warnings_;
+  friend bool strict_loading();
+};
+// LoadPolicy::strict, or a strict WarningCollector alive on this thread: warnings are errors.
+bool strict_loading();
+
 // A path that cannot be read as a file: missing, a directory, unreadable, too large. file() is the path.
 class UnreadableFile : public ConfigError {
  public:
@@ -135,7 +158,22 @@ T load_yaml(YamlReader& reader, const std::vector<std::string>& overrides = {},
     reader.read(v);
     return v;
   };
-  T value = warnings || reader.cache_identity().empty() ? read() : cached<T>(reader.cache_identity(), read);
+  T value;
+  if (warnings || reader.cache_identity().empty()) {
+    value = read();
+  } else {
+    // The warnings of the read are kept with the struct: a case that finds it in the cache reports
+    // them to its WarningCollector too.
+    bool fresh = false;
+    auto hit = cached<std::pair<T, std::vector<schema::Warning>>>(reader.cache_identity(), [&] {
+      fresh = true;
+      T v = read();
+      return std::pair<T, std::vector<schema::Warning>>(std::move(v), reader.warnings());
+    });
+    if (!fresh)
+      for (const auto& w : hit.second) WarningCollector::report(w);
+    value = std::move(hit.first);
+  }
   if (warnings) warnings->insert(warnings->end(), reader.warnings().begin(), reader.warnings().end());
   for (const auto& kv : overrides) {
     const auto eq = kv.find('=');

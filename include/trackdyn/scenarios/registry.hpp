@@ -73,6 +73,9 @@ struct PreparedScenario {
   // Non-empty when the scenario cannot be run for a physical reason found while preparing it (e.g. no
   // stationary circle for a calibration): a status (exit 3), not bad input.
   std::string impossible;
+  // Plausibility warnings of the scenario's files and overrides (values valid but outside their
+  // plausible range, e.g. a gauge of 1600 m): each result lists them.
+  std::vector<schema::Warning> warnings;
   sim::SimulationOptions options() const { return {setup.duration_s, setup.output_interval_s, setup.integrator}; }
 };
 
