@@ -102,6 +102,11 @@ void print_table(const Vehicle& v, const Terrain& t, const std::vector<steady::S
   const auto& first = rs.front();
   fmt::format_to(it, "trackdyn steady: {} on {} (mu = {:g})\n", v.name.empty() ? "vehicle" : v.name,
                  t.name.empty() ? "terrain" : t.name, t.mu_longitudinal());
+  const auto& c = cases.front();  // the operating condition is the same for every case
+  fmt::format_to(it, "speed {:g} m/s, acceleration {}, gradient {:g} deg\n", c.speed_mps,
+                 c.available_power_kW ? fmt::format("solved for {:g} kW at the sprockets", *c.available_power_kW)
+                                      : fmt::format("{:g} m/s^2", c.acceleration_mps2),
+                 c.gradient_deg);
   fmt::format_to(it, "C/L = {:.4f}   X'e limit = +-{:.4f}   X'e = {:.4f}\n\n", first.geometric_ratio,
                  first.operating_condition_limit, first.operating_condition);
   fmt::format_to(it, "{:>8} {:>9} {:>8} {:>8} {:>7} {:>7} {:>9} {:>9} {:>8} {:>8} {:>6} {:>9} {:>9}  {}\n", "n", "R[m]",

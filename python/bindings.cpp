@@ -2,6 +2,7 @@
 // conversion (str / pathlib.Path / dict inputs, dict overrides) and the docstrings users read, is
 // python/trackdyn/__init__.py; these functions take already-normalised arguments. Every call that
 // simulates or solves releases the GIL; run_batch runs its cases on C++ threads.
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -109,7 +110,14 @@ RunRecord run_one(const RunRequest& rq, std::optional<double> output_interval_s,
     for (const auto& name : *columns) {
       if (name == "t_s") continue;
       const auto k = find_variable(outs, name);
-      if (!k) throw ConfigError(rq.scenario.label, "columns", "no output '" + name + "' (see trackdyn.columns())");
+      if (!k) {
+        std::vector<std::string> known;
+        for (const auto& v : outs) known.push_back(v.name);
+        const std::string hint = schema::suggest(name, known);
+        throw ConfigError(rq.scenario.label, "columns",
+                          "no output '" + name + "'" + (hint.empty() ? "" : " (did you mean " + hint + "?)") +
+                              " (every output: trackdyn.columns(scenario))");
+      }
       r.kept.push_back(*k);
     }
   } else {
@@ -264,6 +272,11 @@ class PySimulator {
     py::gil_scoped_release release;
     std::lock_guard lock(mutex_);
     need_initialized();
+    if (!(t >= sim_->time()) || !std::isfinite(t))
+      throw ConfigError({}, "t_s",
+                        fmt::format("advance_to(t_s={}): expected a finite time >= the current time {} s (the "
+                                    "simulator only goes forward; initialize() starts again)",
+                                    t, sim_->time()));
     return sim_->advance_to(t);
   }
   void set_input(const std::string& name, double value) {
@@ -452,6 +465,20 @@ py::dict schema_of(const std::string& which, const std::string& model) {
   return rows_to_dict(analysis::describe_schema(which, model));
 }
 
+// f applied to a number (a float back) or to every element of an array or list (an array of its shape
+// back), in C++: numpy habits without a Python loop.
+py::object elementwise(double (*f)(double), const py::object& x) {
+  if (py::isinstance<py::float_>(x) || py::isinstance<py::int_>(x)) return py::float_(f(x.cast<double>()));
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);
+  if (!a) throw py::type_error("expected a number or an array of numbers");
+  std::vector<py::ssize_t> shape(a.shape(), a.shape() + a.ndim());
+  py::array_t<double> out(shape);
+  double* o = out.mutable_data();
+  const double* in = a.data();
+  for (py::ssize_t k = 0; k < a.size(); ++k) o[k] = f(in[k]);
+  return out;
+}
+
 int cli_main(std::vector<std::string> args) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -514,9 +541,11 @@ PYBIND11_MODULE(_trackdyn, m) {
     return py::dict(py::arg("track") = c.track, py::arg("track_forces") = c.track_forces,
                     py::arg("level_ground") = c.level_ground, py::arg("limit") = c.limit);
   });
-  m.def("track_force", &steady::track_force, py::arg("beta"));
-  m.def("slew_moment", &steady::slew_moment, py::arg("beta"));
-  m.def("slip_radius", &steady::slip_radius, py::arg("track_force"));
+  m.def("track_force", [](const py::object& x) { return elementwise(&steady::track_force, x); }, py::arg("beta"));
+  m.def("slew_moment", [](const py::object& x) { return elementwise(&steady::slew_moment, x); }, py::arg("beta"));
+  m.def("slip_radius", [](const py::object& x) { return elementwise(&steady::slip_radius, x); }, py::arg("track_force"));
+  m.def("suggest", [](const std::string& name, const std::vector<std::string>& known) { return schema::suggest(name, known); },
+        py::arg("name"), py::arg("known"));
   m.def("cli_main", &cli_main, py::arg("argv"));
 
   py::class_<PySimulator>(m, "Simulator", "The step API of a prepared scenario (see trackdyn.Simulator).")

@@ -20,6 +20,14 @@ bin="${1:-$here/build/trackdyn}"
   echo
   "$bin" schema scenario --model ride
   echo
+  echo "## vehicle (model: ride)"
+  echo
+  "$bin" schema vehicle --model ride
+  echo
+  echo "## soil (model: ride)"
+  echo
+  "$bin" schema soil
+  echo
   echo "## study (trackdyn sweep, docs/sweep.md)"
   echo
   "$bin" schema study

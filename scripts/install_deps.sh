@@ -6,7 +6,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libboost-dev libsundials-dev clang-14 libclang-rt-14-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy python3-dev pybind11-dev
-  python3-pytest python3-venv python3-pip python3-setuptools python3-wheel
+  python3-pytest python3-venv python3-pip python3-setuptools python3-wheel python3-pandas python3-yaml
   libopenmpi-dev openmpi-bin
 )
 missing=()

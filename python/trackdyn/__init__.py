@@ -32,12 +32,13 @@ except ModuleNotFoundError as e:  # a build without it (e.g. under the sanitizer
                           "(pip install . or a CMake build with python3-dev and pybind11-dev); only trackdyn.plot "
                           "works without it") from _missing
 else:
-    from ._api import (ConfigError, PlausibilityWarning, ScenarioImpossible, Simulator, __git_commit__, __version__, columns,  # noqa: F401
-                       input_variables,
-                       load_scenario, load_terrain, load_vehicle, models, run, run_batch, schema, schemas, slew_moment,
+    from ._api import (ConfigError, PlausibilityWarning, ScenarioImpossible, Simulator,  # noqa: F401
+                       UnknownName, __git_commit__, __version__, columns, input_variables, load_scenario,
+                       load_terrain, load_vehicle, models, run, run_batch, schema, schemas, slew_moment,
                        slip_radius, stationary_circle, steady_sweep, sweep, track_force)
     from . import plot  # noqa: F401
 
-__all__ = ["ConfigError", "PlausibilityWarning", "ScenarioImpossible", "Simulator", "__version__", "columns", "input_variables",
-           "load_scenario", "load_terrain", "load_vehicle", "models", "plot", "run", "run_batch", "schema", "schemas",
-           "slew_moment", "slip_radius", "stationary_circle", "steady_sweep", "sweep", "track_force"]
+__all__ = ["ConfigError", "PlausibilityWarning", "ScenarioImpossible", "Simulator", "UnknownName", "__version__",
+           "columns", "input_variables", "load_scenario", "load_terrain", "load_vehicle", "models", "plot", "run",
+           "run_batch", "schema", "schemas", "slew_moment", "slip_radius", "stationary_circle", "steady_sweep",
+           "sweep", "track_force"]

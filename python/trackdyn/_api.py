@@ -3,7 +3,9 @@ import contextlib as _contextlib
 import warnings as _warnings
 
 from . import _inputs
+from . import _results
 from . import _trackdyn as _native
+from ._results import UnknownName  # noqa: F401  (trackdyn.UnknownName)
 
 ConfigError = _native.ConfigError
 ScenarioImpossible = _native.ScenarioImpossible
@@ -98,6 +100,14 @@ def run(scenario, overrides=None, *, output_interval_s=None, columns=None, base_
                           bool(strict))[0]
     r["overrides"] = ov
     _warn(r["warnings"])
+    return _run_result(r)
+
+
+def _run_result(r):
+    r = _results.RunResult(r)
+    r["series"] = _results.Outputs(r["series"])
+    r["units"] = _results.Outputs(r["units"])
+    r["summary"] = _results.Table(r["summary"])
     return r
 
 
@@ -140,7 +150,7 @@ def run_batch(scenarios, overrides_list=None, *, threads=None, output_interval_s
     for i, r in enumerate(results):
         r["overrides"] = ov[i] if ov else []
     _warn([w for r in results for w in r["warnings"]])
-    return results
+    return [_run_result(r) for r in results]
 
 
 def _cli_capturing_stderr(argv):
@@ -237,16 +247,17 @@ def sweep(study, *, out=None, threads=0, plot=False, strict=False):
             meta = json.load(f)
         columns = meta.get("columns", [])
         _warn(meta.get("warnings", []))
-        return {
-            "table": _table_from_csv(os.path.join(folder, meta.get("results_file", "sweep.csv")), columns),
-            "units": {c["name"]: c["unit"] for c in columns},
+        return _results.SweepResult({
+            "table": _results.Table(_table_from_csv(os.path.join(folder, meta.get("results_file", "sweep.csv")),
+                                                    columns)),
+            "units": _results.Table({c["name"]: c["unit"] for c in columns}),
             "columns": columns,
             "status_counts": meta.get("status_counts", {}),
             "wall_s": meta.get("wall_s"),
             "study": meta.get("study"),
             "warnings": meta.get("warnings", []),
             "json": meta,
-        }
+        })
     finally:
         if out is None:
             shutil.rmtree(folder, ignore_errors=True)
@@ -289,6 +300,8 @@ def steady_sweep(vehicle, steer_ratios=None, radii_m=None, *, speed_mps=1.0, gra
         r["warnings"] = scope.warnings
     r["case"] = {"speed_mps": float(speed_mps), "gradient_deg": float(gradient_deg),
                  "acceleration_mps2": float(acceleration_mps2), "available_power_kW": power}
+    r = _results.SteadyResult(r)
+    r["units"] = _results.Table(r["units"])
     return r
 
 
@@ -398,17 +411,23 @@ def models():
 
 
 def track_force(beta):
-    """Non-dimensional track force X'(beta) = beta asinh(1/|beta|) of one track (RMCS method), beta the slip radius (-)."""
+    """Non-dimensional track force X'(beta) = beta asinh(1/|beta|) of one track (RMCS method), beta the slip radius (-).
+
+    A float for a float; a numpy array (any shape, computed in C++) for an array or list."""
     return _native.track_force(beta)
 
 
 def slew_moment(beta):
-    """Non-dimensional slew moment M'(beta) = [sqrt(1+beta^2) - beta^2 asinh(1/|beta|)] / 2 of one track (-)."""
+    """Non-dimensional slew moment M'(beta) = [sqrt(1+beta^2) - beta^2 asinh(1/|beta|)] / 2 of one track (-).
+
+    A float for a float; a numpy array for an array or list."""
     return _native.slew_moment(beta)
 
 
 def slip_radius(track_force):
-    """The slip radius beta (-) for a non-dimensional track force X' in [-1, 1] (inverse of track_force)."""
+    """The slip radius beta (-) for a non-dimensional track force X' in [-1, 1] (inverse of track_force).
+
+    A float for a float; a numpy array for an array or list."""
     return _native.slip_radius(track_force)
 
 
@@ -441,6 +460,14 @@ class Simulator(_native.Simulator):
         """Prepare the scenario (file or dict, with overrides); call initialize() before advancing."""
         with _loading(strict):
             super().__init__(_inputs.document(scenario, "scenario", base_dir=base_dir), _inputs.overrides(overrides))
+
+    def output(self, name):
+        """One declared output at the current time, in its unit (``output_variables``); an unknown name
+        raises trackdyn.UnknownName (a KeyError) with the closest names."""
+        names = [v["name"] for v in self.output_variables]
+        if name not in names:
+            raise _results.unknown("output", name, names)
+        return super().output(name)
 
     def __repr__(self):
         return f"<trackdyn.Simulator {self.name!r} ({self.model}) t = {self.time:g} s, {self.status}>"

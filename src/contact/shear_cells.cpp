@@ -61,7 +61,10 @@ ShearCellsContact::ShearCellsContact(TrackModuleParams geometry, ShearCellsLayou
                       fmt::format("expected a shoe pitch no larger than the smallest road-wheel spacing {:g} m, got {:g}",
                                   spacing, pitch));
   if (!(layout_.shoe_width_m > 0.0) || !std::isfinite(layout_.shoe_width_m))
-    throw ConfigError({}, "shoe_width_m", fmt::format("expected a shoe width > 0 m, got {:g}", layout_.shoe_width_m));
+    throw ConfigError({}, "shoe_width_m",
+                      fmt::format("required by contact model shear_cells (its contact-patch width): expected a shoe width "
+                                  "> 0 m, got {:g}{}",
+                                  layout_.shoe_width_m, layout_.shoe_width_m == 0.0 ? " (not given)" : ""));
   if (!(layout_.pretension_N >= 0.0) || !std::isfinite(layout_.pretension_N))
     throw ConfigError({}, "pretension_N", fmt::format("expected a pretension >= 0 N, got {:g}", layout_.pretension_N));
   if (layout_.sprocket != SprocketPosition::Front && layout_.sprocket != SprocketPosition::Rear)
@@ -452,8 +455,8 @@ std::shared_ptr<const ContactModel> make_shear_cells_contact(const TrackModulePa
   const Track& t = vehicle.track;
   if (!t.running_gear)
     throw ConfigError({}, "vehicle.track.running_gear",
-                      "the shear_cells contact model needs the track's running_gear group (sprocket, shoe_pitch_m, "
-                      "pretension_N)");
+                      "required by contact model shear_cells: the track's running_gear group (sprocket, shoe_pitch_m, "
+                      "pretension_N; trackdyn schema vehicle), and track.shoe_width_m > 0");
   ShearCellsLayout layout;
   layout.shoe_pitch_m = t.running_gear->shoe_pitch_m;
   layout.shoe_width_m = t.shoe_width_m;

@@ -30,6 +30,11 @@ std::string suggest(std::string_view path, const std::vector<std::string>& known
   if (hits.empty())
     for (const auto& k : known)
       if (leaf(k) == leaf(path) && k != path) hits.push_back(k);
+  if (hits.empty() && leaf(path).size() >= 3)  // a unit left off: yaw_rate -> yaw_rate_radps
+    for (const auto& k : known)
+      if (leaf(k).starts_with(leaf(path)) && k.size() - leaf(k).size() == path.size() - leaf(path).size() &&
+          k.starts_with(path.substr(0, path.size() - leaf(path).size())))
+        hits.push_back(k);
   if (hits.empty()) {
     const std::size_t limit = std::max<std::size_t>(2, path.size() / 5);
     std::size_t best = limit + 1;

@@ -20,8 +20,6 @@ void Track::check(const schema::Context& ctx) const {
       ctx.fail("running_gear.shoe_pitch_m",
                fmt::format("expected a shoe pitch no larger than the smallest road-wheel spacing {:g} m, got {:g}",
                            spacing, pitch));
-    if (!(shoe_width_m > 0.0))
-      ctx.fail("shoe_width_m", "expected a shoe width > 0 m when running_gear is given (the contact patch width)");
   }
 }
 

@@ -59,14 +59,14 @@ std::string document_kind(const Document& doc) {
   return {};
 }
 
-ConfigError wrong_kind(const Document& doc, const std::string& expected, const ConfigError& e) {
+std::optional<ConfigError> wrong_kind(const Document& doc, const std::string& expected, const ConfigError& e) {
   const bool top_level = e.file() == doc.label && e.field().find('.') == std::string::npos &&
                          e.field().find('[') == std::string::npos;
-  if (!top_level) return e;
+  if (!top_level) return std::nullopt;
   const std::string kind = document_kind(doc);
   const Kind* is = kind_of(kind);
   const Kind* want = kind_of(expected);
-  if (!is || !want || kind == expected) return e;
+  if (!is || !want || kind == expected) return std::nullopt;
   const std::string name = doc.is_file() ? doc.path : doc.label;
   return ConfigError(doc.label, {},
                      "is " + std::string(is->noun) + ", not " + std::string(want->noun) + ": " +

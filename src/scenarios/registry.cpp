@@ -6,6 +6,8 @@
 
 #include <array>
 
+#include <nlohmann/json.hpp>
+
 #include "trackdyn/contact/bristle.hpp"
 #include "trackdyn/contact/shear_cells.hpp"
 #include "trackdyn/scenarios/planar_scenario.hpp"
@@ -137,12 +139,31 @@ const ModelEntry& scenario_model(const io::Document& scenario, const std::vector
   }
 }
 
+namespace {
+// The echoed scenario's name shows the overrides it was run with: a fixed name ("kb = 1.3") no longer
+// describes a run with --set drive.cletrac.brake_factor=1.5 (unless an override sets the name itself).
+void label_echo(PreparedScenario& p, const std::vector<std::string>& overrides) {
+  if (overrides.empty() || p.echo.empty()) return;
+  std::string list;
+  for (const auto& kv : overrides) {
+    if (kv.starts_with("name=")) return;
+    list += (list.empty() ? "" : ", ") + kv;
+  }
+  auto j = nlohmann::json::parse(p.echo.front().text, nullptr, false);
+  if (!j.is_object()) return;
+  const std::string name = j.value("name", std::string());
+  j["name"] = (name.empty() ? p.file : name) + " [with " + list + "]";
+  p.echo.front().text = j.dump(2) + "\n";
+}
+}  // namespace
+
 PreparedScenario prepare_scenario(const ModelEntry& model, const io::Document& scenario,
                                   const std::vector<std::string>& overrides, const PrepareOptions& options) {
   try {
     const io::WarningCollector collect;
     PreparedScenario p = model.prepare(scenario, overrides, options);
     p.warnings = collect.warnings();
+    label_echo(p, overrides);
     if (!p.impossible.empty() && !p.warnings.empty()) {
       // The likelier cause of an impossible result is then an input typed in the wrong unit.
       std::string list;
@@ -163,8 +184,12 @@ PreparedScenario prepare_scenario(const ModelEntry& model, const io::Document& s
                           schema::no_such_parameter(key, known, "trackdyn schema scenario --model " + std::string(model.name)));
       }
     }
-    if (e.file().empty()) throw io::wrong_kind(scenario, "scenario", e.with_file(scenario.label));
-    throw io::wrong_kind(scenario, "scenario", e);
+    if (e.file().empty()) {
+      const ConfigError named = e.with_file(scenario.label);
+      throw io::wrong_kind(scenario, "scenario", named).value_or(named);
+    }
+    if (auto other = io::wrong_kind(scenario, "scenario", e)) throw *other;
+    throw;
   }
 }
 

@@ -141,3 +141,146 @@ def test_set_typo_suggests_the_path_in_cli_python_and_study(cli, brake_turn, tmp
 def test_steady_set_typo_suggests_too(cli, examples):
     rc, err = _cli(cli, "steady", examples / "vehicles/cvrt.yaml", "-n", "2", "--set", "vehicle.track.guage_m=1.8")
     assert rc == 2 and "did you mean" in err and "track.gauge_m" in err and len(err) < 400, err
+
+
+# ---------------------------------------------------------------- 5. every format a user writes is printable
+
+@pytest.mark.parametrize("which,model,field", [
+    ("soil", None, "k_phi"), ("vehicle", "ride", "half_vehicle_mass_kg"), ("drive", "planar", "type"),
+    ("drive", "ride", "max_sprocket_speed_radps"), ("contact", None, "shear_cells.shear_modulus_m"),
+    ("ground", None, "iso8608.iso_class"), ("road", None, "road_csv"), ("terrain", None, "friction_coefficient"),
+])
+def test_schema_prints_every_user_format(cli, which, model, field):
+    args = ["schema", which] + (["--model", model] if model else [])
+    p = subprocess.run([cli, *args], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert f"| `{field}` |" in p.stdout
+    assert field in trackdyn.schema(which, model)
+
+
+def test_schema_refuses_a_model_without_the_format_and_vehicle_differs_per_model(cli):
+    p = subprocess.run([cli, "schema", "terrain", "--model", "ride"], capture_output=True, text=True)
+    assert p.returncode == 2 and "ride model" in p.stderr and "terrain" in p.stderr
+    planar = subprocess.run([cli, "schema", "vehicle"], capture_output=True, text=True).stdout
+    ride = subprocess.run([cli, "schema", "vehicle", "--model", "ride"], capture_output=True, text=True).stdout
+    assert "`mass_kg`" in planar and "`mass_kg`" not in ride and "`half_vehicle_mass_kg`" in ride
+    p = subprocess.run([cli, "schema", "soill"], capture_output=True, text=True)
+    assert p.returncode == 2 and "soil" in p.stderr
+    assert set(trackdyn.schemas()) >= {"vehicle", "terrain", "soil", "scenario", "study", "drive", "contact", "road"}
+
+
+def test_a_planar_vehicle_given_to_the_ride_model_names_the_format_and_page(cli, examples):
+    p = subprocess.run([cli, "run", examples / "scenarios/ride_grade_e_sandy_loam_60kmh.yaml",
+                        "--set", "vehicle=../vehicles/cvrt.yaml"], capture_output=True, text=True)
+    assert p.returncode == 2
+    assert "not a ride-model vehicle file" in p.stderr and "trackdyn schema vehicle --model ride" in p.stderr
+    assert "docs/ride.md" in p.stderr and "unknown field" not in p.stderr
+
+
+# ---------------------------------------------------------------- 7. Python habits
+
+def test_one_track_functions_take_numpy_arrays():
+    beta = np.array([[0.01, 0.3682], [1.0, 4.0]])
+    x = trackdyn.track_force(beta)
+    assert isinstance(x, np.ndarray) and x.shape == beta.shape
+    np.testing.assert_allclose(x, beta * np.arcsinh(1 / np.abs(beta)), rtol=1e-14)
+    np.testing.assert_allclose(trackdyn.slip_radius(x), beta, rtol=1e-10)
+    m = trackdyn.slew_moment([0.0, 1.0])
+    np.testing.assert_allclose(m, [0.5, (np.sqrt(2) - np.arcsinh(1)) / 2], rtol=1e-14)
+    assert isinstance(trackdyn.track_force(0.5), float)
+
+
+def test_unknown_names_raise_a_keyerror_with_did_you_mean(brake_turn):
+    r = trackdyn.run(brake_turn, columns=["yaw_rate_radps"])
+    with pytest.raises(KeyError, match="did you mean yaw_rate_radps"):
+        r["series"]["yaw_rate"]
+    with pytest.raises(trackdyn.UnknownName, match="did you mean"):
+        r["seris"]
+    sim = trackdyn.Simulator(brake_turn)
+    sim.initialize()
+    with pytest.raises(trackdyn.UnknownName, match="did you mean yaw_rate_radps"):
+        sim.output("yaw_rate_rads")
+    with pytest.raises(trackdyn.ConfigError, match="did you mean yaw_rate_radps"):
+        trackdyn.run(brake_turn, columns=["yaw_rate_rad"])
+
+
+def test_advance_to_an_earlier_time_names_the_argument(brake_turn):
+    sim = trackdyn.Simulator(brake_turn)
+    sim.initialize()
+    sim.advance_to(1.0)
+    with pytest.raises(trackdyn.ConfigError, match=r"advance_to\(t_s=0.5\).*current time 1 s") as e:
+        sim.advance_to(0.5)
+    assert "t_end" not in str(e.value)
+
+
+def test_results_have_attributes_and_dataframes(brake_turn, examples):
+    r = trackdyn.run(brake_turn, columns=["yaw_rate_radps", "side_slip_deg"])
+    assert r.status == r["status"] == "completed" and r.series is r["series"]
+    assert isinstance(r, dict) and "events" in dir(r)
+    with pytest.raises(AttributeError, match="did you mean status"):
+        r.stauts
+    pandas = pytest.importorskip("pandas")
+    df = r.to_dataframe()
+    assert isinstance(df, pandas.DataFrame) and list(df.columns) == ["t_s", "yaw_rate_radps", "side_slip_deg"]
+    assert len(df) == len(r.series["t_s"]) and df["yaw_rate_radps"].iloc[-1] == r.series["yaw_rate_radps"][-1]
+    s = trackdyn.steady_sweep(examples / "vehicles/cvrt.yaml", steer_ratios=[1.3, 2.0, 60.0], gradient_deg=25)
+    sd = s.to_pandas()
+    assert list(sd["status"]) == list(s.status) and len(sd) == 3 and "radius_m" in sd.columns
+
+
+# ---------------------------------------------------------------- 8. schema honesty
+
+def test_shoe_width_doc_names_the_model_that_needs_it():
+    s = trackdyn.schema("vehicle")
+    doc = s["track.shoe_width_m"]["doc"]
+    assert "informative" not in doc and "required" in doc and "shear_cells" in doc
+
+
+def test_shoe_width_is_required_by_shear_cells_only_and_the_message_names_it(examples):
+    m113 = examples / "scenarios/m113_steady_turn.yaml"  # contact: shear_cells
+    with pytest.raises(trackdyn.ConfigError, match=r"shoe_width_m.*required by contact model shear_cells"):
+        trackdyn.load_scenario(m113, {"vehicle.track.shoe_width_m": 0})
+    # the other contact models do not use it: no error for them
+    r = trackdyn.load_scenario(m113, {"vehicle.track.shoe_width_m": 0, "contact.model": "track_module"})
+    assert r["vehicle"]["track"]["shoe_width_m"] == 0.0
+
+
+# ---------------------------------------------------------------- 6. labels that do not lie
+
+def test_echo_and_plot_titles_show_the_overrides(cli, brake_turn, tmp_path):
+    out = tmp_path / "bt"
+    p = subprocess.run([cli, "run", brake_turn, "--set", "drive.cletrac.brake_factor=1.5", "--out", out, "-q"],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    echo = (out / "scenario.yaml").read_text()
+    assert "kb = 1.3" in echo and "[with drive.cletrac.brake_factor=1.5]" in echo
+    from trackdyn.plot import _common, _run
+    title = _run._title(_common.Run.load(str(out)))
+    assert "drive.cletrac.brake_factor=1.5" in title
+    r = trackdyn.run(brake_turn, {"drive.cletrac.brake_factor": 1.5}, columns=["yaw_rate_radps"])
+    assert "brake_factor=1.5" in _common.Run.load(r).label
+    plain = subprocess.run([cli, "run", brake_turn, "--out", tmp_path / "plain", "-q"], capture_output=True, text=True)
+    assert plain.returncode == 0 and "[with" not in (tmp_path / "plain" / "scenario.yaml").read_text()
+
+
+def test_steady_header_states_speed_and_acceleration(cli, examples):
+    p = subprocess.run([cli, "steady", examples / "vehicles/cvrt.yaml", "-n", "2", "--speed", "3", "--accel", "0.5"],
+                       capture_output=True, text=True)
+    assert p.returncode == 0 and "speed 3 m/s, acceleration 0.5 m/s^2" in p.stdout.splitlines()[1]
+
+
+def test_steady_radius_chart_keeps_computed_radii_and_marks_validity(examples, tmp_path):
+    from trackdyn.plot import _steady
+    s = trackdyn.steady_sweep(examples / "vehicles/cvrt.yaml", steer_ratios=[1.3, 2.5, 5.0], speed_mps=8)
+    sw = _steady.Sweep(s)
+    assert sw.beyond.tolist() == list(s["beyond_low_speed_validity"]) and sw.beyond.any()
+    paths = trackdyn.plot.steady(s, tmp_path)
+    assert any(p.endswith("radius_vs_steer_ratio.png") for p in paths)
+
+
+def test_generic_plots_label_with_meanings_not_raw_names():
+    from trackdyn.plot import _generic
+    cols = [{"name": "wheel_1_load_N", "unit": "N", "doc": "force of the track on road wheel 1 (1 = front), + up"},
+            {"name": "wheel_2_load_N", "unit": "N", "doc": "force of the track on road wheel 2 (1 = front), + up"}]
+    assert "road wheel" in _generic._group_meaning(cols) and "wheel_1_load_N" not in _generic._group_meaning(cols)
+    assert _generic._meaning(cols[0]).startswith("force of the track")

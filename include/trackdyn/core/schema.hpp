@@ -538,7 +538,8 @@ inline constexpr std::string_view kNoSuchParameter = "no such parameter";
 // Levenshtein distance (for "did you mean" hints).
 std::size_t edit_distance(std::string_view a, std::string_view b);
 // The "did you mean" of a mistyped dotted path among `known`: the paths ending in the same last part
-// (cog.height_m -> vehicle.cog.height_m), else the closest by edit distance (at most 2, or a fifth of
+// (cog.height_m -> vehicle.cog.height_m), else those it begins (a unit left off: yaw_rate ->
+// yaw_rate_radps), else the closest by edit distance (at most 2, or a fifth of
 // the path's length: vehicle.cog.heigth_m -> vehicle.cog.height_m). Empty when none is close; else
 // "vehicle.cog.height_m" or "a, b" (at most 4). One rule for --set, study files and Python overrides.
 std::string suggest(std::string_view path, const std::vector<std::string>& known);

@@ -75,13 +75,13 @@ struct Track {
             {.unit = "m", .doc = "distance between the track centre-lines (2C)", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.3, .plausible_max = 6.0});
     v.field("sprocket_radius_m", sprocket_radius_m,
             {.unit = "m", .doc = "sprocket pitch radius (torque = track force x radius)", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.05, .plausible_max = 1.5});
-    v.field("shoe_width_m", shoe_width_m, {.unit = "m", .doc = "track shoe width (informative)", .min = 0.0, .max = 1e3, .plausible_min = 0.05, .plausible_max = 2.0, .zero_is_unset = true});
+    v.field("shoe_width_m", shoe_width_m, {.unit = "m", .doc = "track shoe width, the contact-patch width: required (> 0) by contact model shear_cells; unused by track_module and bristle", .min = 0.0, .max = 1e3, .plausible_min = 0.05, .plausible_max = 2.0, .zero_is_unset = true});
     v.field("front_track_angle_deg", front_track_angle_deg,
             {.unit = "deg", .doc = "angle between ground and the free track span at the front", .min = 0.0, .max = 90.0, .max_open = true, .plausible_max = 60.0});
     v.field("rear_track_angle_deg", rear_track_angle_deg,
             {.unit = "deg", .doc = "angle between ground and the free track span at the rear", .min = 0.0, .max = 90.0, .max_open = true, .plausible_max = 60.0});
     v.group("road_wheels", road_wheels);
-    v.optional_group("running_gear", running_gear, "sprocket position, shoe pitch, pretension (contact: shear_cells)");
+    v.optional_group("running_gear", running_gear, "sprocket position, shoe pitch, pretension: required by contact model shear_cells (with shoe_width_m > 0); unused by the other models");
   }
   void check(const schema::Context& ctx) const;
   void check_positions(const schema::Context& ctx) const;

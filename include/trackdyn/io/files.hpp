@@ -1,6 +1,7 @@
 #pragma once
 // Loading the shared parameter files (vehicle, terrain) from YAML, with `key=value` overrides and
 // validation. ConfigError names the file (or the in-memory document's label) and the dotted field.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,15 +19,16 @@ std::string document_kind(const Document& doc);
 // When `doc` looks like another kind of file than `expected` and `e` is an error at its top level (a
 // missing or unknown field): the error to raise instead, naming what the file is, what to do with it
 // and the format expected, e.g. "v20t.yaml: is a vehicle file, not a scenario: `trackdyn steady
-// v20t.yaml -n 2`, or name it in a scenario's `vehicle:`". Otherwise returns `e`.
-ConfigError wrong_kind(const Document& doc, const std::string& expected, const ConfigError& e);
+// v20t.yaml -n 2`, or name it in a scenario's `vehicle:`". Otherwise nullopt.
+std::optional<ConfigError> wrong_kind(const Document& doc, const std::string& expected, const ConfigError& e);
 // Runs load(); a ConfigError from it goes through wrong_kind(doc, expected, ...).
 template <class F>
 auto expecting(const Document& doc, const std::string& expected, F&& load) -> decltype(load()) {
   try {
     return load();
   } catch (const ConfigError& e) {
-    throw wrong_kind(doc, expected, e);
+    if (auto other = wrong_kind(doc, expected, e)) throw *other;
+    throw;  // as it is (e.g. an UnreadableFile, which callers tell apart)
   }
 }
 }  // namespace io

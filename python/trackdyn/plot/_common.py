@@ -76,6 +76,17 @@ class Run:
         return os.path.splitext(os.path.basename(src))[0] if src and not src.startswith("<") else (src or "run")
 
     @property
+    def label(self):
+        """The name with the overrides the run was made with: a scenario's fixed name ("kb = 1.3") no longer
+        describes it after --set drive.cletrac.brake_factor=1.5 or another vehicle."""
+        return with_overrides(self.name, self.overrides)
+
+    @property
+    def title(self):
+        """label for a title: the overrides on a line of their own."""
+        return with_overrides(self.name, self.overrides, sep="\n")
+
+    @property
     def vehicle_name(self):
         return self.vehicle.get("name", "")
 
@@ -86,6 +97,21 @@ class Run:
 
     def status_line(self):
         return self.status + (f": {self.message}" if self.message else "")
+
+
+def with_overrides(name, overrides, width=90, sep=" "):
+    """ "name [with a=1, b=2]" (at most `width` characters of overrides, then "and N more"); sep="\n" puts
+    the overrides on a line of their own (titles)."""
+    if not overrides:
+        return name
+    shown, n = [], 0
+    for o in overrides:
+        if shown and n + len(o) > width:
+            break
+        shown.append(o)
+        n += len(o) + 2
+    rest = len(overrides) - len(shown)
+    return f"{name}{sep}[with {', '.join(shown)}" + (f" and {rest} more" if rest else "") + "]"
 
 
 def mark_events(ax, run, text=True):

@@ -4,6 +4,21 @@ import re
 from ._common import Run, figure, mark_events, out_folder, save
 
 
+def _meaning(c, width=60):
+    """What a column is, for a label: its doc (the meaning, from the model's declared outputs) or its name."""
+    doc = (c.get("doc") or c["name"]).strip()
+    return doc if len(doc) <= width else doc[:width - 1].rstrip() + "…"
+
+
+def _group_meaning(members):
+    """The words the members' docs share (wheel 1 load, wheel 2 load -> the common part), else the first doc."""
+    if len(members) == 1:
+        return _meaning(members[0])
+    words = [(c.get("doc") or c["name"]).split() for c in members]
+    common = [w for w in words[0] if all(w in ws for ws in words[1:])]
+    return " ".join(common) if len(common) >= 2 else _meaning(members[0])
+
+
 def plot_one(run, out_dir):
     """One PNG per group of outputs sharing a name stem (wheel_1_load_N, wheel_2_load_N... -> wheel_load_N.png)
     and overview.png with the first four outputs; events and the unstable instant marked. Returns the paths."""
@@ -17,14 +32,16 @@ def plot_one(run, out_dir):
     for stem, members in groups.items():
         fig, ax = figure(figsize=(8, 3.5))
         for c in members:
-            ax.plot(t, d[c["name"]], lw=0.8, label=c["name"])
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel(f"{stem} [{members[0].get('unit', '')}]")
+            num = re.search(r"_(\d+)_", c["name"])  # a member of a group: its number (the title says what it is)
+            ax.plot(t, d[c["name"]], lw=0.8, label=f"no. {num.group(1)}" if num else _meaning(c, 40))
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel(f"[{members[0].get('unit', '')}]")
         ax.set_xlim(t[0], t[-1])
         mark_events(ax, run)
-        if len(members) > 1 or run.unstable_since is not None:
-            ax.legend(fontsize=7, ncol=3)
-        ax.set_title(run.name, fontsize=9)
+        if len(members) > 1 or run.unstable_since is not None:  # beside the axes: not over the curves
+            ax.legend(fontsize=7, ncol=1 + len(members) // 12, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                      borderaxespad=0)
+        ax.set_title(f"{_group_meaning(members)}\n{run.title}", fontsize=9)
         ax.grid(alpha=0.3)
         paths.append(save(fig, out_dir, f"{stem}.png"))
     first = cols[:4]
@@ -32,12 +49,13 @@ def plot_one(run, out_dir):
         fig, axes = figure(len(first), 1, figsize=(8, 2.2 * len(first)), sharex=True, squeeze=False)
         for k, (ax, c) in enumerate(zip(axes[:, 0], first)):
             ax.plot(t, d[c["name"]], lw=0.8)
-            ax.set_ylabel(f"{c['name']}\n[{c.get('unit', '')}]", fontsize=7)
+            ax.set_ylabel(f"[{c.get('unit', '')}]", fontsize=7)
+            ax.set_title(_meaning(c, 90), fontsize=8, loc="left")
             ax.set_xlim(t[0], t[-1])
             mark_events(ax, run, text=k == 0)
             ax.grid(alpha=0.3)
-        axes[-1, 0].set_xlabel("t [s]")
-        fig.suptitle(f"{run.name}\n{run.status_line()}", fontsize=9)
+        axes[-1, 0].set_xlabel("time [s]")
+        fig.suptitle(f"{run.title}\n{run.status_line()}", fontsize=9)
         paths.append(save(fig, out_dir, "overview.png"))
     return paths
 

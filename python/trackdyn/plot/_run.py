@@ -4,7 +4,7 @@ import math
 import numpy as np
 
 from . import _references
-from ._common import Run, figure, mark_events, out_folder, save
+from ._common import Run, figure, mark_events, out_folder, save, with_overrides
 
 
 def _outline(ax, x, y, psi, length, gauge, cog_x, color, alpha):
@@ -29,7 +29,8 @@ def _outline(ax, x, y, psi, length, gauge, cog_x, color, alpha):
 
 
 def _title(run):
-    return run.name + (f" — {run.vehicle_name}" if run.vehicle_name and run.vehicle_name not in run.name else "")
+    name = run.name + (f" — {run.vehicle_name}" if run.vehicle_name and run.vehicle_name not in run.name else "")
+    return with_overrides(name, run.overrides, sep="\n")
 
 
 def _index_at(t, te):
@@ -103,7 +104,8 @@ def plot_one(run, out_dir):
     for k, a in enumerate(axs):
         a.grid(alpha=0.3)
         mark_events(a, run, text=k == 0)
-        a.legend(fontsize=8)
+    # one legend, beside the panels: inside, it covered the event labels and the curves
+    axs[0].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     axs[0].set_title(f"{title}\ntrack forces (ground on track, track axes)", fontsize=10)
     paths.append(save(fig, out_dir, "forces.png"))
 
@@ -116,7 +118,7 @@ def plot_one(run, out_dir):
     ax.set_xlim(t[0], t[-1])
     mark_events(ax, run)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)  # not over the event labels
     ax.set_title(f"{title}\nbelt and vehicle speeds", fontsize=10)
     paths.append(save(fig, out_dir, "drive.png"))
     return paths
@@ -128,7 +130,7 @@ def compare(runs, out_dir):
     fig2, ax2 = figure()
     for k, run in enumerate(runs):
         d = run.series
-        label = f"{run.name} [{run.status}]"
+        label = f"{run.label} [{run.status}]"
         ax.plot(d["x_m"], d["y_m"], color=f"C{k}", label=label)
         ax2.plot(d["t_s"], d["yaw_rate_radps"], color=f"C{k}", label=label)
         for te, _ in run.events[:1]:

@@ -7,6 +7,7 @@ import numpy as np
 
 from ._common import figure, out_folder, read_csv_rows, read_table, save
 
+LOW_SPEED_LATERAL_LIMIT_MPS2 = 3.0  # as trackdyn::steady::kLowSpeedLateralLimit_mps2 (the console's flag)
 METHOD = "RMCS method (Purdy & Wormell, Handling of tracked vehicles at low speed, 2004)"
 CHARTS = {  # name: columns, as the CLI writes them (chart_<name>.csv)
     "track": ["force_nd", "beta", "moment_nd"],
@@ -27,6 +28,7 @@ class Sweep:
             self.case = what.get("case", {})
             self.ratio = float(what["geometric_ratio"])
             self.charts = None
+            self.beyond = np.asarray(what.get("beyond_low_speed_validity", []), dtype=bool)
         else:
             self.out_dir = os.fspath(what)
             with open(os.path.join(self.out_dir, "steady.json")) as f:
@@ -39,6 +41,11 @@ class Sweep:
             self.ratio = float(summary["geometric_ratio"])
             files = {n: os.path.join(self.out_dir, f"chart_{n}.csv") for n in CHARTS}
             self.charts = {n: read_table(p) for n, p in files.items()} if all(map(os.path.exists, files.values())) else None
+            # steady.csv has the lateral acceleration; the method's low-speed validity ends at 0.3 g (3 m/s^2)
+            lat = self.rows.get("lateral_acceleration_mps2")
+            self.beyond = (np.abs(lat) > LOW_SPEED_LATERAL_LIMIT_MPS2) if lat is not None else np.zeros(0, bool)
+        if self.beyond.shape != (len(self.status),):
+            self.beyond = np.zeros(len(self.status), dtype=bool)
         if self.charts is None:  # computed by the library (the same tables the CLI writes)
             from .. import _trackdyn
             self.charts = {n: dict(zip(CHARTS[n], np.asarray(rows, dtype=float).T))
@@ -115,17 +122,29 @@ def plot(what, out_dir=None):
 
     r, status = s.rows, np.array(s.status)
     case = s.case
-    cond = (f"gradient {case.get('gradient_deg', 0):.2f}°, a = {case.get('acceleration_mps2', 0):g} m/s², "
+    power = case.get("available_power_kW")
+    accel = f"a from {power:g} kW" if power else f"a = {case.get('acceleration_mps2', 0):g} m/s²"
+    cond = (f"v = {case.get('speed_mps', float('nan')):g} m/s, {accel}, gradient {case.get('gradient_deg', 0):.2f}°, "
             f"µ = {s.terrain.get('friction_coefficient', float('nan')):g}, "
             f"SRR = {s.terrain.get('specific_rolling_resistance', float('nan')):g}")
     ok = status == "ok"
     fig, ax = figure(figsize=(7, 4.5))
     if np.any(ok):
         ax.plot(r["steer_ratio"][ok], r["radius_m"][ok], "C0", label="predicted (RMCS method)")
-    bad = ~ok & np.isfinite(r["steer_ratio"])
-    if np.any(bad):
-        ax.plot(r["steer_ratio"][bad], np.zeros(int(np.sum(bad))), "x", color="C3",
-                label=f"not ok ({', '.join(sorted(set(status[bad])))})")
+    # Cases that are not ok but have a radius (engine_power_exceeded: the turn needs more power than the
+    # engine has) are drawn at that radius; only cases without one sit on the axis.
+    has_r = np.isfinite(r["radius_m"]) & np.isfinite(r["steer_ratio"])
+    for k, st in enumerate(sorted(set(status[~ok & has_r]))):
+        m = (status == st) & has_r
+        ax.plot(r["steer_ratio"][m], r["radius_m"][m], "x", color=f"C{3 + k}", label=f"{st} (radius computed)")
+    none = ~ok & ~has_r & np.isfinite(r["steer_ratio"])
+    if np.any(none):
+        ax.plot(r["steer_ratio"][none], np.zeros(int(np.sum(none))), "|", color="C3", ms=12, clip_on=False,
+                label=f"no radius ({', '.join(sorted(set(status[none])))})")
+    beyond = s.beyond & has_r
+    if np.any(beyond):
+        ax.plot(r["steer_ratio"][beyond], r["radius_m"][beyond], "o", mfc="none", color="0.3", ms=7,
+                label=f"beyond low-speed validity (lateral acc. > {LOW_SPEED_LATERAL_LIMIT_MPS2:g} m/s²)")
     ax.set_xlabel("steer ratio n = ωo/ωi  [-]")
     ax.set_ylabel("radius of turn R  [m]")
     ax.set_title(f"Radius of turn against steer ratio: {vehicle}\n{cond}", fontsize=10)
