@@ -159,6 +159,24 @@ if(TRACKDYN_WITH_MPI)
   set(TRACKDYN_HAVE_MPI ON)
 endif()
 
+# ---- the C interface (include/trackdyn/trackdyn.h, docs/cosimulation.md): one shared library that holds the
+# whole library and exports only the td_* functions.
+add_library(trackdyn_c SHARED capi/trackdyn_c.cpp)
+add_library(trackdyn::trackdyn_c ALIAS trackdyn_c)
+target_include_directories(trackdyn_c PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(trackdyn_c PRIVATE trackdyn fmt::fmt trackdyn_warnings)
+set_target_properties(trackdyn_c PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_link_options(trackdyn_c PRIVATE -Wl,--exclude-libs,ALL)
+if(NOT TRACKDYN_SANITIZE AND NOT TRACKDYN_FUZZ)
+  target_link_options(trackdyn_c PRIVATE -Wl,--no-undefined)
+endif()
+# pkg-config file, relocatable (its prefix is found from its own folder).
+file(RELATIVE_PATH TRACKDYN_PC_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+configure_file(cmake/trackdyn.pc.in ${PROJECT_BINARY_DIR}/trackdyn.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/trackdyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
 # Python bindings against Debian's own python3 (where apt puts numpy and matplotlib).
 option(TRACKDYN_BUILD_PYTHON "Build the pybind11 module" ON)
 if(TRACKDYN_BUILD_PYTHON AND NOT TRACKDYN_SANITIZE)
@@ -192,6 +210,7 @@ install(TARGETS trackdyn trackdyn_core trackdyn_io trackdyn_solver trackdyn_terr
   trackdyn_models trackdyn_scenarios trackdyn_analysis EXPORT trackdynTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS trackdyn_c EXPORT trackdynTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS trackdyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/trackdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY python/trackdyn DESTINATION ${TRACKDYN_PYTHON_INSTALL_DIR} FILES_MATCHING PATTERN "*.py")

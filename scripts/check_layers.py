@@ -11,7 +11,8 @@ import sys
 
 ORDER = ["core", "io", "solver", "terrain", "contact", "driveline", "models", "scenarios", "analysis", "apps"]
 # A file's layer is its folder: include/trackdyn/<layer>/... and src/<layer>/... (models/planar, models/ride
-# and models/steady are all the models layer); apps/ and python/ are the apps layer. No per-file exceptions.
+# and models/steady are all the models layer); apps/, capi/ (the C interface) and python/ are the apps layer.
+# No per-file exceptions.
 LIBRARY_LAYERS = ORDER[:-1]
 # A model reads no file itself: terrain, contact and model code get plain values from scenarios/.
 NO_FILE_READING = {"terrain", "contact", "models"}
@@ -19,10 +20,12 @@ FILE_READERS = re.compile(r'^\s*#\s*include\s+[<"](fstream|cstdio|trackdyn/io/ya
 
 
 def layer_of(path):
-    """path: 'trackdyn/<layer>/...' (a header as included), 'src/<layer>/...', 'apps/...' or 'python/...'."""
+    """path: 'trackdyn/<layer>/...' (a header as included), 'src/<layer>/...', 'apps/...', 'capi/...' or 'python/...'."""
     parts = path.split("/")
-    if parts[0] in ("apps", "python"):
+    if parts[0] in ("apps", "capi", "python"):
         return "apps"
+    if parts[0] == "trackdyn" and len(parts) == 2 and parts[1].endswith(".h"):
+        return "apps"  # include/trackdyn/trackdyn.h: the C interface, on top of everything
     if parts[0] in ("trackdyn", "src") and len(parts) > 2 and parts[1] in LIBRARY_LAYERS:
         return parts[1]
     return None
@@ -32,7 +35,7 @@ def main():
     root = sys.argv[1]
     bad = []
     inc = re.compile(r'^\s*#\s*include\s+"(trackdyn/[^"]+)"')
-    for top in ("include", "src", "apps", "python"):
+    for top in ("include", "src", "apps", "capi", "python"):
         for dirpath, _, files in os.walk(os.path.join(root, top)):
             for name in files:
                 if not name.endswith((".hpp", ".cpp")):

@@ -4,7 +4,7 @@ include(GoogleTest)
 file(GLOB TRACKDYN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # The CLI's library too: its option parsing, output naming and temp-file registry have unit tests.
 add_executable(trackdyn_tests ${TRACKDYN_TEST_SOURCES})
-target_link_libraries(trackdyn_tests PRIVATE trackdyn trackdyn_cli_lib GTest::gtest_main trackdyn_warnings fmt::fmt)
+target_link_libraries(trackdyn_tests PRIVATE trackdyn trackdyn_cli_lib trackdyn_c GTest::gtest_main trackdyn_warnings fmt::fmt)
 target_compile_definitions(trackdyn_tests PRIVATE
   TRACKDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   TRACKDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

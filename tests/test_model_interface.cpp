@@ -12,6 +12,7 @@
 #include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/analysis/run.hpp"
 #include "trackdyn/contact/bristle.hpp"
+#include "trackdyn/driveline/cletrac.hpp"
 #include "trackdyn/driveline/prescribed.hpp"
 #include "trackdyn/analysis/cell_maps.hpp"
 #include "trackdyn/models/planar/planar_model.hpp"
@@ -213,6 +214,108 @@ TEST(StepApi, InputsChangeBetweenSteps) {
   for (std::size_t i = 0; i < x1.size(); ++i) EXPECT_NEAR(s.state()[i], r.state()[i], 1e-6 * (1 + std::abs(r.state()[i])));
   EXPECT_GT(s.output("yaw_rate_radps"), 0.3);
   EXPECT_THROW(s.set_input("throttle", 1.0), ConfigError);
+}
+
+namespace {
+// The Gerbert & Olsson brake turn without its calibration, with the engine and brake torques as given
+// (`engine` and `brake` are schedule mappings in YAML flow style), integrated to relative tolerance `rtol`.
+io::Document cletrac_turn(const std::string& engine, const std::string& brake, double rtol) {
+  return io::Document::in_memory(R"(
+name: cletrac turn commanded from outside
+vehicle: ../vehicles/gerbert_olsson_1982.yaml
+terrain: ../terrain/gerbert_olsson_1982.yaml
+duration_s: 6
+initial: {speed_mps: 4.0}
+integrator: {relative_tolerance: )" + (std::ostringstream() << rtol).str() + R"(, absolute_tolerance: 1e-12}
+load_transfer: none
+contact: {friction_law: linear_saturated, regularisation_speed_mps: 0.01}
+drive:
+  type: cletrac
+  cletrac: {turn: left, carrier_inertia_kgm2: 70, brake_inertia_kgm2: 0.7, planetary_ratio: 0.2,
+            engine_side_ratio: 2.5, track_side_ratio: 3.2, drive_wheel_radius_m: 0.275, brake_factor: 1.4,
+            engine_torque_Nm: )" + engine + R"(, brake_torque_Nm: )" + brake + R"(}
+)",
+                                 "<cletrac turn>", kScenarios);
+}
+}  // namespace
+
+namespace {
+// Largest relative difference of the hull and drive states over a 6 s Cletrac turn, 1 ms steps: the brake
+// applied at 0.5 s and the engine torque raised at 3 s as schedules in the file (a) and as inputs set
+// before every step from outside (b). Checks modes and events on the way.
+struct OutsideVsFile {
+  double worst_state = 0.0, worst_event_s = 0.0, yaw_rate_radps = 0.0;
+  bool locked = false;
+};
+OutsideVsFile outside_vs_file(double rtol) {
+  const auto file = analysis::prepare_scenario(cletrac_turn("{type: step, t0_s: 3.0, before: 167.0, after: 190.0}",
+                                                            "{type: step, t0_s: 0.5, before: 0.0, after: 304.1}", rtol));
+  const auto outside =
+      analysis::prepare_scenario(cletrac_turn("{type: constant, value: 0}", "{type: constant, value: 0}", rtol));
+  sim::Simulator a(*file.model, file.setup.integrator), b(*outside.model, outside.setup.integrator);
+  a.initialize();
+  b.initialize();
+  OutsideVsFile r;
+  for (int k = 0; k < 6000; ++k) {
+    const double t = k / 1000.0;
+    b.set_input("engine_torque_Nm", t < 3.0 ? 167.0 : 190.0);
+    b.set_input("brake_torque_Nm", t < 0.5 ? 0.0 : 304.1);
+    EXPECT_TRUE(a.advance_to((k + 1) / 1000.0));
+    EXPECT_TRUE(b.advance_to((k + 1) / 1000.0));
+    for (std::size_t i = 0; i < a.state().size(); ++i)
+      r.worst_state = std::max(r.worst_state, std::abs(a.state()[i] - b.state()[i]) / (1.0 + std::abs(a.state()[i])));
+    EXPECT_EQ(a.mode(), b.mode()) << "t = " << t;
+  }
+  // the file run has no input events; the outside one has its lock at the same time
+  EXPECT_EQ(a.events().size(), b.events().size());
+  for (std::size_t e = 0; e < std::min(a.events().size(), b.events().size()); ++e) {
+    r.worst_event_s = std::max(r.worst_event_s, std::abs(a.events()[e].t - b.events()[e].t));
+    EXPECT_EQ(a.events()[e].what, b.events()[e].what);
+    r.locked = r.locked || a.events()[e].what == "brake locked";
+  }
+  r.yaw_rate_radps = b.output("yaw_rate_radps");
+  return r;
+}
+}  // namespace
+
+TEST(StepApi, CletracTorquesSetFromOutsideEqualTheSameScheduleInTheFile) {
+  // The two runs integrate the same equations; they differ only in where dopri5 steps: the file's
+  // breakpoint ends a step exactly at 0.5 s, the outside run steps past it and is restarted there. So they
+  // agree to the integrator's tolerance, and the difference shrinks with it.
+  const OutsideVsFile loose = outside_vs_file(1e-6), tight = outside_vs_file(1e-11);
+  EXPECT_TRUE(tight.locked);                 // the input brake does lock the drum
+  EXPECT_GT(tight.yaw_rate_radps, 0.5);      // and the vehicle turns
+  EXPECT_LE(loose.worst_state, 1e-3);
+  EXPECT_LE(tight.worst_state, 1e-8);
+  EXPECT_LE(tight.worst_event_s, 1e-8);
+  EXPECT_LT(tight.worst_state, 1e-3 * loose.worst_state);
+
+  const auto outside =
+      analysis::prepare_scenario(cletrac_turn("{type: constant, value: 0}", "{type: constant, value: 0}", 1e-6));
+  const auto& in = outside.model->input_variables();
+  ASSERT_EQ(in.size(), 2u);
+  EXPECT_EQ(in[0].name, "engine_torque_Nm");
+  EXPECT_EQ(in[0].unit, "N m");
+  EXPECT_EQ(in[1].name, "brake_torque_Nm");
+  sim::Simulator b(*outside.model, outside.setup.integrator);
+  b.initialize();
+  b.set_input("engine_torque_Nm", 167.0);
+  b.set_input("brake_torque_Nm", 304.1);
+  ASSERT_TRUE(b.advance_to(4.0));
+  EXPECT_EQ(b.mode(), static_cast<int>(driveline::CletracMode::Locked));
+  EXPECT_GT(std::abs(b.output("brake_torque_Nm")), 100.0);
+  // NaN hands an input back to the file's schedule (0 here): the brake lets go.
+  b.set_input("brake_torque_Nm", std::nan(""));
+  ASSERT_TRUE(b.advance_to(4.5));
+  EXPECT_NE(b.mode(), static_cast<int>(driveline::CletracMode::Locked));
+  // A brake torque is >= 0: a negative one is refused with the input's name and range.
+  try {
+    b.set_input("brake_torque_Nm", -5.0);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("brake_torque_Nm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected a value in [0,"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Bristle, ParkedOnTwentyDegreesDoesNotCreep) {

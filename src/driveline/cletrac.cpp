@@ -69,16 +69,29 @@ CletracKinematics CletracDrive::kinematics(std::span<const double> x) const {
   return k;
 }
 
-double CletracDrive::brake_capacity_Nm(double t) const { return p_.brake_factor * p_.brake_torque_Nm.value(t); }
+double CletracDrive::engine_torque_Nm(double t, std::span<const double> u) const {
+  return input_or(u, kEngineTorqueInput, p_.engine_torque_Nm.value(t));
+}
 
-static Terms load_terms(const CletracParams& p, double r, double t, double inner_force, double outer_force) {
+double CletracDrive::brake_capacity_Nm(double t, std::span<const double> u) const {
+  return p_.brake_factor * input_or(u, kBrakeTorqueInput, p_.brake_torque_Nm.value(t));
+}
+
+VariableList CletracDrive::do_input_variables() const {
+  return {{"engine_torque_Nm", "N m", "engine torque Mm, + driving forward; overrides the schedule while set"},
+          {"brake_torque_Nm", "N m",
+           "steering-brake torque Mb >= 0 before brake_factor (capacity kb Mb); overrides the schedule while set",
+           0.0}};
+}
+
+static Terms load_terms(const CletracParams& p, double r, double engine_torque, double inner_force, double outer_force) {
   const double Mi = inner_force * r, Mu = outer_force * r;
-  return {p.engine_side_ratio * p.engine_torque_Nm.value(t) - (Mu + Mi) / p.track_side_ratio,
+  return {p.engine_side_ratio * engine_torque - (Mu + Mi) / p.track_side_ratio,
           p.planetary_ratio / p.track_side_ratio * (Mu - Mi)};
 }
 
-double CletracDrive::lock_torque_Nm(double t, SidePair f) const {
-  const Terms q = load_terms(p_, r_, t, inner_of(f), outer_of(f));
+double CletracDrive::lock_torque_Nm(double t, SidePair f, std::span<const double> u) const {
+  const Terms q = load_terms(p_, r_, engine_torque_Nm(t, u), inner_of(f), outer_of(f));
   const double wc_dot_locked = (q.a - q.b) / (p_.carrier_inertia_kgm2 + p_.brake_inertia_kgm2);
   return q.b + p_.brake_inertia_kgm2 * wc_dot_locked;
 }
@@ -112,8 +125,8 @@ SidePair CletracDrive::do_belt_speeds(double, StateRef s) const {
   return to_sides(k.inner_wheel_radps * r_, k.outer_wheel_radps * r_);
 }
 
-double CletracDrive::applied_brake_torque(double t, double drum_radps, int mode) const {
-  const double cap = brake_capacity_Nm(t);
+double CletracDrive::applied_brake_torque(double t, double drum_radps, int mode, std::span<const double> u) const {
+  const double cap = brake_capacity_Nm(t, u);
   if (p_.brake_law == BrakeLaw::Regularised)
     return cap * drum_radps / std::hypot(drum_radps, p_.brake_regularisation_radps);
   return mode == kBwd ? -cap : cap;
@@ -121,14 +134,14 @@ double CletracDrive::applied_brake_torque(double t, double drum_radps, int mode)
 
 void CletracDrive::do_derivatives(double t, StateRef s, SidePair f, std::span<double> dxdt) const {
   check_mode(p_, s.mode);
-  const Terms q = load_terms(p_, r_, t, inner_of(f), outer_of(f));
+  const Terms q = load_terms(p_, r_, engine_torque_Nm(t, s.inputs), inner_of(f), outer_of(f));
   const double Jc = p_.carrier_inertia_kgm2, Jb = p_.brake_inertia_kgm2;
   if (p_.brake_law == BrakeLaw::LockEvent && s.mode == kLocked) {
     dxdt[kCarrier] = (q.a - q.b) / (Jc + Jb);
     dxdt[kDrum] = 0.0;
     return;
   }
-  const double Mb = applied_brake_torque(t, s.x[kDrum], s.mode);
+  const double Mb = applied_brake_torque(t, s.x[kDrum], s.mode, s.inputs);
   const double wc_dot = (q.a - Mb) / Jc;
   dxdt[kCarrier] = wc_dot;
   dxdt[kDrum] = wc_dot + (q.b - Mb) / Jb;
@@ -137,21 +150,22 @@ void CletracDrive::do_derivatives(double t, StateRef s, SidePair f, std::span<do
 void CletracDrive::do_event_functions(double t, StateRef s, SidePair f, std::span<double> g) const {
   check_mode(p_, s.mode);
   if (p_.brake_law == BrakeLaw::Regularised) return;  // no events
-  if (s.mode == kLocked) g[0] = brake_capacity_Nm(t) - std::abs(lock_torque_Nm(t, f));
+  if (s.mode == kLocked) g[0] = brake_capacity_Nm(t, s.inputs) - std::abs(lock_torque_Nm(t, f, s.inputs));
   else g[0] = s.mode == kBwd ? -s.x[kDrum] : s.x[kDrum];
 }
 
-ModeChange CletracDrive::release_if_overloaded(double t, int& mode, SidePair f) const {
-  const double lock = lock_torque_Nm(t, f);
-  if (!(std::abs(lock) > brake_capacity_Nm(t))) return {false, mode, mode, {}};
+ModeChange CletracDrive::release_if_overloaded(double t, int& mode, SidePair f, std::span<const double> u) const {
+  const double lock = lock_torque_Nm(t, f, u);
+  if (!(std::abs(lock) > brake_capacity_Nm(t, u))) return {false, mode, mode, {}};
   const int from = mode;
   mode = lock > 0.0 ? kFwd : kBwd;  // the drum starts to turn the way the excess torque pushes it
   return {true, from, mode, "brake released"};
 }
 
-ModeChange CletracDrive::drum_at_rest(double t, std::span<double> x, int& mode, SidePair f) const {
+ModeChange CletracDrive::drum_at_rest(double t, std::span<double> x, int& mode, SidePair f,
+                                      std::span<const double> u) const {
   const int from = mode;
-  const double cap = brake_capacity_Nm(t), lock = lock_torque_Nm(t, f);
+  const double cap = brake_capacity_Nm(t, u), lock = lock_torque_Nm(t, f, u);
   if (cap > 0.0 && std::abs(lock) <= cap) {
     x[kDrum] = 0.0;  // project the (tiny) overshoot of the located crossing
     mode = kLocked;
@@ -167,13 +181,15 @@ ModeChange CletracDrive::drum_at_rest(double t, std::span<double> x, int& mode, 
   return {to != from, from, to, to != from ? std::string_view("drum reversed") : std::string_view()};
 }
 
-ModeChange CletracDrive::do_handle_event(std::size_t, double t, std::span<double> x, int& mode, SidePair f) const {
+ModeChange CletracDrive::do_handle_event(std::size_t, double t, std::span<double> x, int& mode, SidePair f,
+                                         std::span<const double> u) const {
   check_mode(p_, mode);
-  if (mode == kLocked) return release_if_overloaded(t, mode, f);
-  return drum_at_rest(t, x, mode, f);
+  if (mode == kLocked) return release_if_overloaded(t, mode, f, u);
+  return drum_at_rest(t, x, mode, f, u);
 }
 
-ModeChange CletracDrive::do_resolve_mode(double t, std::span<double> x, int& mode, SidePair f) const {
+ModeChange CletracDrive::do_resolve_mode(double t, std::span<double> x, int& mode, SidePair f,
+                                         std::span<const double> u) const {
   const int from = mode;
   if (p_.brake_law == BrakeLaw::Regularised) {
     mode = kReg;
@@ -182,13 +198,13 @@ ModeChange CletracDrive::do_resolve_mode(double t, std::span<double> x, int& mod
   check_mode(p_, mode);
   if (mode == kLocked) {
     x[kDrum] = 0.0;  // a locked drum is at rest by definition
-    return release_if_overloaded(t, mode, f);
+    return release_if_overloaded(t, mode, f, u);
   }
   if (x[kDrum] != 0.0) {
     mode = x[kDrum] > 0.0 ? kFwd : kBwd;  // a turning drum: the brake opposes its motion
     return {mode != from, from, mode, mode != from ? std::string_view("drum direction") : std::string_view()};
   }
-  return drum_at_rest(t, x, mode, f);
+  return drum_at_rest(t, x, mode, f, u);
 }
 
 DriveOutputs CletracDrive::do_outputs(double t, StateRef s, SidePair f) const {
@@ -200,11 +216,11 @@ DriveOutputs CletracDrive::do_outputs(double t, StateRef s, SidePair f) const {
   o.wheel_speed_radps = to_sides(k.inner_wheel_radps, k.outer_wheel_radps);
   o.wheel_torque_Nm = to_sides(Fi * r_, Fo * r_);
   o.track_power_W = Fi * r_ * k.inner_wheel_radps + Fo * r_ * k.outer_wheel_radps;
-  o.engine_torque_Nm = p_.engine_torque_Nm.value(t);
+  o.engine_torque_Nm = engine_torque_Nm(t, s.inputs);
   o.source_power_W = p_.engine_side_ratio * o.engine_torque_Nm * k.carrier_radps;
-  o.brake_capacity_Nm = brake_capacity_Nm(t);
+  o.brake_capacity_Nm = brake_capacity_Nm(t, s.inputs);
   const bool locked = p_.brake_law == BrakeLaw::LockEvent && s.mode == kLocked;
-  o.brake_torque_Nm = locked ? lock_torque_Nm(t, f) : applied_brake_torque(t, k.drum_radps, s.mode);
+  o.brake_torque_Nm = locked ? lock_torque_Nm(t, f, s.inputs) : applied_brake_torque(t, k.drum_radps, s.mode, s.inputs);
   o.dissipated_power_W = locked ? 0.0 : o.brake_torque_Nm * k.drum_radps;
   const double rel = k.drum_radps - k.carrier_radps;
   o.kinetic_energy_J = 0.5 * p_.carrier_inertia_kgm2 * k.carrier_radps * k.carrier_radps +

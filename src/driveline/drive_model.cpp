@@ -48,16 +48,17 @@ void DriveModel::event_functions(double t, StateRef s, SidePair track_force_N, s
 }
 
 ModeChange DriveModel::handle_event(std::size_t k, double t, std::span<double> x, int& mode,
-                                    SidePair track_force_N) const {
+                                    SidePair track_force_N, std::span<const double> inputs) const {
   expect_size(*this, "drive state", x.size(), state_size());
   if (k >= event_count())
     throw ConfigError({}, "event", fmt::format("drive '{}' has {} event functions, got index {}", name(), event_count(), k));
-  return do_handle_event(k, t, x, mode, track_force_N);
+  return do_handle_event(k, t, x, mode, track_force_N, inputs);
 }
 
-ModeChange DriveModel::resolve_mode(double t, std::span<double> x, int& mode, SidePair track_force_N) const {
+ModeChange DriveModel::resolve_mode(double t, std::span<double> x, int& mode, SidePair track_force_N,
+                                    std::span<const double> inputs) const {
   expect_size(*this, "drive state", x.size(), state_size());
-  return do_resolve_mode(t, x, mode, track_force_N);
+  return do_resolve_mode(t, x, mode, track_force_N, inputs);
 }
 
 DriveOutputs DriveModel::outputs(double t, StateRef s, SidePair track_force_N) const {
@@ -65,7 +66,8 @@ DriveOutputs DriveModel::outputs(double t, StateRef s, SidePair track_force_N) c
   return do_outputs(t, s, track_force_N);
 }
 
-ModeChange DriveModel::do_handle_event(std::size_t, double, std::span<double>, int& mode, SidePair) const {
+ModeChange DriveModel::do_handle_event(std::size_t, double, std::span<double>, int& mode, SidePair,
+                                       std::span<const double>) const {
   return {false, mode, mode, {}};
 }
 

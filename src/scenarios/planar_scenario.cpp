@@ -162,6 +162,29 @@ double PreparedRun::calibration_value(const std::string& name) const {
   throw ConfigError(scenario_file, "stationary_calibration", "no calibration value '" + name + "'");
 }
 
+std::shared_ptr<const contact::ContactModel> load_contact_element(const io::Document& doc) {
+  auto reader = io::YamlReader::open(doc);
+  const auto spec = io::load_yaml<ContactElementSpec>(reader, {});
+  Vehicle vehicle;
+  Terrain terrain;
+  std::string vehicle_file, terrain_file;
+  std::tie(vehicle, vehicle_file) = load_part<Vehicle>(reader, doc, "vehicle", spec.vehicle_file, {},
+                                                       [](const std::string& f, const auto& o) { return load_vehicle(f, o); });
+  std::tie(terrain, terrain_file) = load_part<Terrain>(reader, doc, "terrain", spec.terrain_file, {},
+                                                       [](const std::string& f, const auto& o) { return load_terrain(f, o); });
+  try {
+    const auto& entry = analysis::contact_model(spec.contact.model.token);
+    const auto geometry = contact::make_track_module_params(vehicle, terrain, spec.contact.law,
+                                                            spec.contact.regularisation_speed_mps);
+    auto model = entry.build(geometry, vehicle, *spec.contact.model.params);
+    if (!model) throw ConfigError({}, "contact", "the contact model could not be built");
+    return model;
+  } catch (const ConfigError& e) {
+    const bool in_vehicle = e.field().rfind("vehicle.", 0) == 0, in_terrain = e.field().rfind("terrain.", 0) == 0;
+    throw e.with_file(in_vehicle ? vehicle_file : in_terrain ? terrain_file : doc.label);
+  }
+}
+
 analysis::PreparedScenario prepare_planar(const io::Document& scenario, const std::vector<std::string>& overrides,
                                           const analysis::PrepareOptions& options) {
   PreparedRun r = prepare_run(scenario, overrides);

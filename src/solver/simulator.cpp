@@ -539,7 +539,10 @@ void Simulator::set_input(std::size_t index, double value) {
   auto& s = *impl_;
   if (index >= s.data->inputs.size())
     throw ConfigError({}, "inputs", fmt::format("input index {} out of range (the model has {})", index, s.data->inputs.size()));
-  if (std::isinf(value)) throw ConfigError({}, s.model.input_variables()[index].name, "expected a finite value or NaN");
+  const Variable& var = s.model.input_variables()[index];
+  if (std::isinf(value)) throw ConfigError({}, var.name, "expected a finite value or NaN");
+  if (value < var.min || value > var.max)
+    throw ConfigError({}, var.name, fmt::format("expected a value in [{:g}, {:g}] {}, got {:g}", var.min, var.max, var.unit, value));
   const double old = s.data->inputs[index];
   if (old == value || (std::isnan(old) && std::isnan(value))) return;
   s.data->inputs[index] = value;

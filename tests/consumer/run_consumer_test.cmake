@@ -1,4 +1,5 @@
-# Installs the build tree into a scratch prefix, then configures, builds and runs the consumer.
+# Installs the build tree into a scratch prefix, then configures, builds and runs the consumer (C++ and
+# the C example through CMake), and builds and runs the C example again with pkg-config and cc.
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
   RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -17,4 +18,31 @@ endif()
 execute_process(COMMAND ${WORK_DIR}/build/consumer RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "the consumer failed: ${rc}")
+endif()
+set(scenario ${WORK_DIR}/prefix/share/trackdyn/examples/scenarios/brake_turn_kb1.4.yaml)
+execute_process(COMMAND ${WORK_DIR}/build/c_speed_controller ${scenario} RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "the C example (CMake build) failed: ${rc}")
+endif()
+find_program(PKG_CONFIG pkg-config REQUIRED)
+find_program(CC cc REQUIRED)
+file(GLOB_RECURSE pc_file ${WORK_DIR}/prefix/*/trackdyn.pc)
+get_filename_component(pc_dir "${pc_file}" DIRECTORY)
+execute_process(COMMAND ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${pc_dir} ${PKG_CONFIG} --cflags --libs trackdyn
+  OUTPUT_VARIABLE flags OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+if(rc OR NOT flags MATCHES "-ltrackdyn_c")
+  message(FATAL_ERROR "pkg-config trackdyn failed: ${rc} '${flags}'")
+endif()
+separate_arguments(flags UNIX_COMMAND "${flags}")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${pc_dir} ${PKG_CONFIG} --variable=libdir trackdyn
+  OUTPUT_VARIABLE libdir OUTPUT_STRIP_TRAILING_WHITESPACE)
+execute_process(COMMAND ${CC} -std=c99 -Wall -Wextra -Wpedantic -Werror
+  ${WORK_DIR}/prefix/share/trackdyn/examples/c/cletrac_speed_controller.c ${flags} -lm -Wl,-rpath,${libdir}
+  -o ${WORK_DIR}/speed_pkgconfig RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "building the C example with pkg-config failed: ${rc}")
+endif()
+execute_process(COMMAND ${WORK_DIR}/speed_pkgconfig ${scenario} 4.5 RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "the C example (pkg-config build) failed: ${rc}")
 endif()

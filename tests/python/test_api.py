@@ -258,6 +258,34 @@ def test_simulator_inputs_change_the_run(examples):
         sim.set_input("throttle", 1.0)
 
 
+def test_simulator_cletrac_torques_set_every_step_equal_the_schedule(examples):
+    # The brake applied at 0.5 s: once as the scenario's schedule, once set from Python before every 10 ms step.
+    def scenario(brake):
+        cletrac = {"turn": "left", "carrier_inertia_kgm2": 70, "brake_inertia_kgm2": 0.7, "planetary_ratio": 0.2,
+                   "engine_side_ratio": 2.5, "track_side_ratio": 3.2, "drive_wheel_radius_m": 0.275,
+                   "brake_factor": 1.4, "engine_torque_Nm": {"type": "constant", "value": 167.0},
+                   "brake_torque_Nm": brake}
+        return {"vehicle": "vehicles/gerbert_olsson_1982.yaml", "terrain": "terrain/gerbert_olsson_1982.yaml",
+                "duration_s": 3, "initial": {"speed_mps": 4.0}, "load_transfer": "none",
+                "drive": {"type": "cletrac", "cletrac": cletrac}}
+    scheduled = trackdyn.Simulator(scenario({"type": "step", "t0_s": 0.5, "before": 0.0, "after": 304.1}),
+                                   base_dir=examples)
+    outside = trackdyn.Simulator(scenario({"type": "constant", "value": 0.0}), base_dir=examples)
+    assert [v["name"] for v in outside.input_variables] == ["engine_torque_Nm", "brake_torque_Nm"]
+    scheduled.initialize()
+    outside.initialize()
+    for k in range(300):
+        outside.set_input("brake_torque_Nm", 0.0 if k < 50 else 304.1)
+        outside.set_input("engine_torque_Nm", 167.0)
+        assert scheduled.advance_to((k + 1) / 100) and outside.advance_to((k + 1) / 100)
+        a, b = scheduled.output("yaw_rate_radps"), outside.output("yaw_rate_radps")
+        assert abs(a - b) <= 1e-12 * (1 + abs(a)), (k, a, b)
+    assert scheduled.output("yaw_rate_radps") > 0.5
+    assert [e["what"] for e in outside.events] == [e["what"] for e in scheduled.events]
+    with pytest.raises(trackdyn.ConfigError, match="brake_torque_Nm"):
+        outside.set_input("brake_torque_Nm", -1.0)
+
+
 # ---------------------------------------------------------------- batches and threads
 
 def test_run_batch_in_order_identical_whatever_the_thread_count(brake_turn):

@@ -3,6 +3,7 @@
 // header, the JSON summary, the Python arrays and the docs' column dictionary are all generated from
 // these lists (one list per model, written once).
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +15,9 @@ struct Variable {
   std::string name;  // column / state name, snake_case with the unit as suffix where it has one
   std::string unit;  // SI unit ("m/s", "N", "rad/s", "-" for dimensionless, "mode" for a mode name)
   std::string doc;   // one line: what it is, sign convention
+  // Valid range of an input (sim::Simulator::set_input refuses a value outside it); unused otherwise.
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
 };
 
 using VariableList = std::vector<Variable>;

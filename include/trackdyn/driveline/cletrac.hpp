@@ -105,10 +105,13 @@ struct CletracStationary {
 };
 
 // States x = [wc, wb] (rad/s). Events (BrakeLaw::LockEvent): one, g0 = wb (SlipForward), -wb
-// (SlipBackward), kb Mb(t) - |lock torque| (Locked).
+// (SlipBackward), kb Mb(t) - |lock torque| (Locked). Inputs (set from outside, they replace the
+// schedules while set): engine_torque_Nm (Mm) and brake_torque_Nm (Mb >= 0, before brake_factor).
+// Every function taking `inputs` reads them as StateRef does (empty or NaN: the schedule).
 class CletracDrive final : public DriveModel {
  public:
   static constexpr std::size_t kCarrier = 0, kDrum = 1;
+  static constexpr std::size_t kEngineTorqueInput = 0, kBrakeTorqueInput = 1;
   // Validates `p` (ConfigError); throws when neither p nor `vehicle_radius_m` give a radius.
   explicit CletracDrive(CletracParams p, std::optional<double> vehicle_radius_m = {});
 
@@ -117,11 +120,13 @@ class CletracDrive final : public DriveModel {
   // U = (1 + Up)/(1 - Up) with the drum locked (A.21).
   double locked_speed_ratio() const;
   CletracKinematics kinematics(std::span<const double> x) const;
-  // The brake's torque capacity kb Mb(t) >= 0.
-  double brake_capacity_Nm(double t) const;
+  // Engine torque Mm(t) (the input when set).
+  double engine_torque_Nm(double t, std::span<const double> inputs = {}) const;
+  // The brake's torque capacity kb Mb(t) >= 0 (Mb the input when set).
+  double brake_capacity_Nm(double t, std::span<const double> inputs = {}) const;
   // Torque the brake must carry to hold the drum at rest (from the locked equations):
   // Mb,lock = (Up/Ut)(Mu - Mi) + Jb dwc/dt|locked. Independent of the speeds.
-  double lock_torque_Nm(double t, SidePair track_force_N) const;
+  double lock_torque_Nm(double t, SidePair track_force_N, std::span<const double> inputs = {}) const;
   CletracStationary stationary_torques(double inner_force_N, double outer_force_N) const;
   // Inner/outer values to left/right and back, by `turn`.
   SidePair to_sides(double inner, double outer) const;
@@ -136,22 +141,25 @@ class CletracDrive final : public DriveModel {
             {"drum_speed_radps", "rad/s", "steering-brake drum angular speed"}};
   }
   std::size_t do_event_count() const override;
+  VariableList do_input_variables() const override;
   std::optional<double> do_drive_wheel_radius() const override { return r_; }
   DriveState do_initial_state(double v0_mps) const override;
   SidePair do_belt_speeds(double t, StateRef s) const override;
   void do_derivatives(double t, StateRef s, SidePair track_force_N, std::span<double> dxdt) const override;
   void do_event_functions(double t, StateRef s, SidePair track_force_N, std::span<double> g) const override;
-  ModeChange do_handle_event(std::size_t k, double t, std::span<double> x, int& mode,
-                             SidePair track_force_N) const override;
-  ModeChange do_resolve_mode(double t, std::span<double> x, int& mode, SidePair track_force_N) const override;
+  ModeChange do_handle_event(std::size_t k, double t, std::span<double> x, int& mode, SidePair track_force_N,
+                             std::span<const double> inputs) const override;
+  ModeChange do_resolve_mode(double t, std::span<double> x, int& mode, SidePair track_force_N,
+                             std::span<const double> inputs) const override;
   DriveOutputs do_outputs(double t, StateRef s, SidePair track_force_N) const override;
   std::vector<double> do_breakpoints() const override;
   std::string_view do_mode_name(int mode) const override;
 
   // Brake torque on the drum in a slipping / regularised mode.
-  double applied_brake_torque(double t, double drum_radps, int mode) const;
-  ModeChange drum_at_rest(double t, std::span<double> x, int& mode, SidePair track_force_N) const;
-  ModeChange release_if_overloaded(double t, int& mode, SidePair track_force_N) const;
+  double applied_brake_torque(double t, double drum_radps, int mode, std::span<const double> inputs) const;
+  ModeChange drum_at_rest(double t, std::span<double> x, int& mode, SidePair track_force_N,
+                          std::span<const double> inputs) const;
+  ModeChange release_if_overloaded(double t, int& mode, SidePair track_force_N, std::span<const double> inputs) const;
 
   CletracParams p_;
   double r_ = 0.0;

@@ -43,6 +43,11 @@ struct DriveState {
   int mode = 0;
 };
 
+// Input k of `inputs` if it is set (not NaN), else `scheduled`.
+inline double input_or(std::span<const double> inputs, std::size_t k, double scheduled) {
+  return k < inputs.size() && inputs[k] == inputs[k] ? inputs[k] : scheduled;
+}
+
 // A read-only view of a state, so that an integrator can pass a slice of its own state vector.
 // `inputs` (size input_variables().size(), or empty) are values set from outside between steps; NaN
 // or an empty span means "use the drive's own schedule".
@@ -54,9 +59,7 @@ struct StateRef {
       : x(states), mode(discrete_mode), inputs(u) {}
   StateRef(const DriveState& s) : x(s.x), mode(s.mode) {}  // implicit on purpose
   // Input k if it is set, else `scheduled`.
-  double input_or(std::size_t k, double scheduled) const {
-    return k < inputs.size() && inputs[k] == inputs[k] ? inputs[k] : scheduled;
-  }
+  double input_or(std::size_t k, double scheduled) const { return driveline::input_or(inputs, k, scheduled); }
 };
 
 // What handle_event() / resolve_mode() did. `what` is static text ("brake locked", ...).
@@ -116,15 +119,19 @@ class DriveModel {
   void event_functions(double t, StateRef s, SidePair track_force_N, std::span<double> g) const;
   // Applies event k located at time t (state at or just after the crossing): switches the mode and
   // may project the state (a locking drum is set to exactly zero speed).
-  ModeChange handle_event(std::size_t k, double t, std::span<double> x, int& mode, SidePair track_force_N) const;
-  ModeChange handle_event(std::size_t k, double t, DriveState& s, SidePair track_force_N) const {
-    return handle_event(k, t, std::span<double>(s.x), s.mode, track_force_N);
+  // `inputs` as in StateRef (empty: the schedules).
+  ModeChange handle_event(std::size_t k, double t, std::span<double> x, int& mode, SidePair track_force_N,
+                          std::span<const double> inputs = {}) const;
+  ModeChange handle_event(std::size_t k, double t, DriveState& s, SidePair track_force_N,
+                          std::span<const double> inputs = {}) const {
+    return handle_event(k, t, std::span<double>(s.x), s.mode, track_force_N, inputs);
   }
-  // Makes the mode consistent with (t, x, F): at the start and after every breakpoint (inputs may jump).
-  // Idempotent; returns changed = false when nothing had to change.
-  ModeChange resolve_mode(double t, std::span<double> x, int& mode, SidePair track_force_N) const;
-  ModeChange resolve_mode(double t, DriveState& s, SidePair track_force_N) const {
-    return resolve_mode(t, std::span<double>(s.x), s.mode, track_force_N);
+  // Makes the mode consistent with (t, x, F): at the start, after every breakpoint and after an input
+  // was set from outside (inputs may jump). Idempotent; returns changed = false when nothing had to change.
+  ModeChange resolve_mode(double t, std::span<double> x, int& mode, SidePair track_force_N,
+                          std::span<const double> inputs = {}) const;
+  ModeChange resolve_mode(double t, DriveState& s, SidePair track_force_N, std::span<const double> inputs = {}) const {
+    return resolve_mode(t, std::span<double>(s.x), s.mode, track_force_N, inputs);
   }
   // Diagnostics (speeds, torques, powers, energy).
   DriveOutputs outputs(double t, StateRef s, SidePair track_force_N) const;
@@ -149,8 +156,11 @@ class DriveModel {
   virtual SidePair do_belt_speeds(double t, StateRef s) const = 0;
   virtual void do_derivatives(double t, StateRef s, SidePair track_force_N, std::span<double> dxdt) const = 0;
   virtual void do_event_functions(double, StateRef, SidePair, std::span<double>) const {}
-  virtual ModeChange do_handle_event(std::size_t k, double t, std::span<double> x, int& mode, SidePair track_force_N) const;
-  virtual ModeChange do_resolve_mode(double, std::span<double>, int& mode, SidePair) const { return {false, mode, mode, {}}; }
+  virtual ModeChange do_handle_event(std::size_t k, double t, std::span<double> x, int& mode, SidePair track_force_N,
+                                     std::span<const double> inputs) const;
+  virtual ModeChange do_resolve_mode(double, std::span<double>, int& mode, SidePair, std::span<const double>) const {
+    return {false, mode, mode, {}};
+  }
   virtual DriveOutputs do_outputs(double t, StateRef s, SidePair track_force_N) const = 0;
   virtual std::vector<double> do_breakpoints() const = 0;
   virtual std::string_view do_mode_name(int) const { return "continuous"; }

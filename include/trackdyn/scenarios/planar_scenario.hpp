@@ -141,4 +141,25 @@ analysis::PreparedScenario prepare_planar(const io::Document& scenario, const st
 // circle exists, `calibration_failure` says why (no exception).
 PreparedRun prepare_run(const io::Document& scenario, const std::vector<std::string>& overrides = {});
 
+// One track's contact model on its own, as a force element (the C API's td_contact): the vehicle and
+// terrain it stands for and the scenario's `contact:` group.
+struct ContactElementSpec {
+  std::string vehicle_file, terrain_file;  // relative to the document; empty when given inline
+  ContactOptions contact;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("vehicle", vehicle_file,
+            {.doc = "vehicle YAML file (road wheels, contact length, sprocket radius) or its fields inline",
+             .required = true, .or_mapping = true});
+    v.field("terrain", terrain_file,
+            {.doc = "terrain YAML file (friction coefficients) or its fields inline", .required = true,
+             .or_mapping = true});
+    v.group("contact", contact, "the contact model and its friction options, as in a scenario");
+  }
+};
+// Loads a ContactElementSpec and builds its contact model, as prepare_run builds each track's. ConfigError
+// naming the file and field.
+std::shared_ptr<const contact::ContactModel> load_contact_element(const io::Document& doc);
+
 }  // namespace trackdyn::dynamics

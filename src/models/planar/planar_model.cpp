@@ -249,14 +249,16 @@ sim::ModeChange PlanarModel::handle_event(std::size_t k, double t, std::span<dou
                                           sim::ModelData& data) const {
   auto& d = static_cast<PlanarData&>(data);
   const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr);
-  const auto ch = drive_->handle_event(k, t, x.subspan(drive_slice_.offset, drive_slice_.size), mode, drive_forces(e));
+  const auto ch = drive_->handle_event(k, t, x.subspan(drive_slice_.offset, drive_slice_.size), mode, drive_forces(e),
+                                       data.inputs);
   return {ch.changed, ch.from, ch.to, std::string(ch.what)};
 }
 
 sim::ModeChange PlanarModel::resolve_mode(double t, std::span<double> x, int& mode, sim::ModelData& data) const {
   auto& d = static_cast<PlanarData&>(data);
   const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr);
-  const auto ch = drive_->resolve_mode(t, x.subspan(drive_slice_.offset, drive_slice_.size), mode, drive_forces(e));
+  const auto ch = drive_->resolve_mode(t, x.subspan(drive_slice_.offset, drive_slice_.size), mode, drive_forces(e),
+                                       data.inputs);
   return {ch.changed, ch.from, ch.to, std::string(ch.what)};
 }
 
