@@ -260,6 +260,8 @@ def test_simulator_inputs_change_the_run(examples):
 
 def test_simulator_cletrac_torques_set_every_step_equal_the_schedule(examples):
     # The brake applied at 0.5 s: once as the scenario's schedule, once set from Python before every 10 ms step.
+    # The runs differ only in where the integrator steps (the file's breakpoint ends a step at 0.5 s, the
+    # outside run is restarted there), so at a tight tolerance they agree closely (C++: StepApi tests).
     def scenario(brake):
         cletrac = {"turn": "left", "carrier_inertia_kgm2": 70, "brake_inertia_kgm2": 0.7, "planetary_ratio": 0.2,
                    "engine_side_ratio": 2.5, "track_side_ratio": 3.2, "drive_wheel_radius_m": 0.275,
@@ -267,6 +269,7 @@ def test_simulator_cletrac_torques_set_every_step_equal_the_schedule(examples):
                    "brake_torque_Nm": brake}
         return {"vehicle": "vehicles/gerbert_olsson_1982.yaml", "terrain": "terrain/gerbert_olsson_1982.yaml",
                 "duration_s": 3, "initial": {"speed_mps": 4.0}, "load_transfer": "none",
+                "integrator": {"relative_tolerance": 1e-11, "absolute_tolerance": 1e-12},
                 "drive": {"type": "cletrac", "cletrac": cletrac}}
     scheduled = trackdyn.Simulator(scenario({"type": "step", "t0_s": 0.5, "before": 0.0, "after": 304.1}),
                                    base_dir=examples)
@@ -279,7 +282,7 @@ def test_simulator_cletrac_torques_set_every_step_equal_the_schedule(examples):
         outside.set_input("engine_torque_Nm", 167.0)
         assert scheduled.advance_to((k + 1) / 100) and outside.advance_to((k + 1) / 100)
         a, b = scheduled.output("yaw_rate_radps"), outside.output("yaw_rate_radps")
-        assert abs(a - b) <= 1e-12 * (1 + abs(a)), (k, a, b)
+        assert abs(a - b) <= 1e-8 * (1 + abs(a)), (k, a, b)
     assert scheduled.output("yaw_rate_radps") > 0.5
     assert [e["what"] for e in outside.events] == [e["what"] for e in scheduled.events]
     with pytest.raises(trackdyn.ConfigError, match="brake_torque_Nm"):
