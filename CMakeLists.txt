@@ -172,6 +172,26 @@ target_link_options(trackdyn_c PRIVATE -Wl,--exclude-libs,ALL)
 if(NOT TRACKDYN_SANITIZE AND NOT TRACKDYN_FUZZ)
   target_link_options(trackdyn_c PRIVATE -Wl,--no-undefined)
 endif()
+# The FMI 2.0 co-simulation FMU's binary (capi/fmu.cpp): `trackdyn fmu` copies it into binaries/linux64/ of
+# the FMU it packages (with zip), beside the resolved scenario in resources/.
+add_library(trackdyn_fmu SHARED capi/fmu.cpp)
+target_link_libraries(trackdyn_fmu PRIVATE trackdyn fmt::fmt trackdyn_warnings)
+set_target_properties(trackdyn_fmu PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(trackdyn_fmu PRIVATE -Wl,--exclude-libs,ALL)
+if(NOT TRACKDYN_SANITIZE AND NOT TRACKDYN_FUZZ)
+  target_link_options(trackdyn_fmu PRIVATE -Wl,--no-undefined)
+endif()
+install(TARGETS trackdyn_fmu LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/trackdyn)
+find_program(TRACKDYN_ZIP_PROGRAM zip)
+if(NOT TRACKDYN_ZIP_PROGRAM)
+  set(TRACKDYN_ZIP_PROGRAM /usr/bin/zip)
+  message(STATUS "trackdyn: zip not found (Debian: zip); `trackdyn fmu` will report it")
+endif()
+target_compile_definitions(trackdyn_cli_lib PRIVATE
+  TRACKDYN_FMU_BUILD_BINARY="$<TARGET_FILE:trackdyn_fmu>"
+  TRACKDYN_FMU_INSTALLED_BINARY="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/trackdyn/trackdyn_fmu.so"
+  TRACKDYN_ZIP="${TRACKDYN_ZIP_PROGRAM}")
+add_dependencies(trackdyn_cli_lib trackdyn_fmu)
 # pkg-config file, relocatable (its prefix is found from its own folder).
 file(RELATIVE_PATH TRACKDYN_PC_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(cmake/trackdyn.pc.in ${PROJECT_BINARY_DIR}/trackdyn.pc @ONLY)

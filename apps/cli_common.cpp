@@ -274,14 +274,21 @@ int run_plot(const std::string& plot, const std::vector<std::string>& args) {
   if (const char* env = std::getenv("TRACKDYN_PYTHON")) python = env;
   std::vector<std::string> argv_s{python, "-m", "trackdyn.plot", plot};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  // The environment with PYTHONPATH replaced, made before fork() (the child only calls execve).
+  // The environment with PYTHONPATH replaced.
   std::vector<std::string> env_s;
   for (char** e = environ; *e; ++e)
     if (std::strncmp(*e, "PYTHONPATH=", 11) != 0) env_s.emplace_back(*e);
   if (!pythonpath.empty()) env_s.push_back("PYTHONPATH=" + pythonpath);
+  return run_program(argv_s, env_s);
+}
+
+int run_program(std::vector<std::string> argv_s, std::vector<std::string> env_s, const std::string& cwd) {
+  // Everything the child needs is made before fork() (the child only changes folder and calls exec).
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  if (env_s.empty())
+    for (char** e = environ; *e; ++e) env_s.emplace_back(*e);
   std::vector<char*> envp;
   for (auto& e : env_s) envp.push_back(e.data());
   envp.push_back(nullptr);
@@ -290,6 +297,7 @@ int run_plot(const std::string& plot, const std::vector<std::string>& args) {
   const pid_t pid = fork();
   if (pid < 0) return 126;
   if (pid == 0) {
+    if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(127);
     execve(argv[0], argv.data(), envp.data());
     _exit(127);
   }

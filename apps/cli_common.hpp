@@ -70,5 +70,8 @@ class OutputDir {
 // then in this build's python/ folder and the install's site-packages folder (each prepended to
 // PYTHONPATH when it holds the package), then wherever that python finds it (e.g. a venv).
 int run_plot(const std::string& plot, const std::vector<std::string>& args);
+// Runs the program argv[0] (a full path) with `env` (empty: this process's environment) in folder `cwd`
+// (empty: the current one) and returns its exit status (126: no process, 127: could not start it).
+int run_program(std::vector<std::string> argv, std::vector<std::string> env = {}, const std::string& cwd = {});
 
 }  // namespace trackdyn::cli

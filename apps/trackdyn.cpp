@@ -10,6 +10,7 @@
 #include "cli.hpp"
 #include "cli_checks.hpp"
 #include "cli_common.hpp"
+#include "fmu_command.hpp"
 #include "provenance.hpp"
 #include "run_command.hpp"
 #include "shear_cells_study.hpp"
@@ -77,6 +78,7 @@ int trackdyn::cli::run_cli(int argc, char** argv) {
   add_study_commands(app, exit_code);
   add_sweep_command(app, exit_code);
   add_shear_cells_study(app, exit_code);
+  add_fmu_command(app, exit_code);
   add_schema_command(app);
   auto& policy = trackdyn::io::load_policy();
   policy.on_warning = [](const trackdyn::schema::Warning& w) { fmt::print(stderr, "trackdyn: warning: {}\n", w.text()); };

@@ -2,6 +2,8 @@
 // scenario) and the contact models. Every entry point catches everything: no exception crosses into C.
 #include "trackdyn/trackdyn.h"
 
+#include "stepping.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -128,11 +130,7 @@ std::vector<std::string> override_list(const char* const* overrides, std::size_t
 }
 
 void start(td_model& m) {
-  m.sim = std::make_unique<sim::Simulator>(*m.prep.model, m.prep.setup.integrator);
-  // The verdict is judged on the scenario's output grid, as by `trackdyn run`, whatever steps the caller
-  // takes; the grid's samples themselves are not kept (one output that follows from the state is read).
-  m.sim->set_sampling(m.prep.setup.output_interval_s, [](const sim::Sample&) {}, {0});
-  m.sim->initialize();
+  m.sim = capi::start_stepping(m.prep);
   m.failed = false;
 }
 

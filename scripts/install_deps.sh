@@ -8,6 +8,7 @@ packages=(
   python3 python3-matplotlib python3-numpy python3-dev pybind11-dev
   python3-pytest python3-venv python3-pip python3-setuptools python3-wheel
   libopenmpi-dev openmpi-bin
+  zip unzip
 )
 missing=()
 for p in "${packages[@]}"; do

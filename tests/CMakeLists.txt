@@ -18,6 +18,9 @@ add_test(NAME cli.shear_cells COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_sh
 # Hostile inputs (issue 7): each ends in exit 0, 2 or 3 with a message naming file and field, in < 10 s.
 add_test(NAME cli.hardening COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_hardening_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 
+# `trackdyn fmu`: the archive's contents and model description, bad input.
+add_test(NAME cli.fmu COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_fmu_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
+
 # `trackdyn sweep`: outputs, per-case status, bad study files, threads; with MPI, two ranks = one process.
 add_test(NAME cli.sweep COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 if(TRACKDYN_HAVE_MPI AND MPIEXEC_EXECUTABLE)

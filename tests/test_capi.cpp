@@ -327,21 +327,8 @@ TEST(CApi, ModelBadInputAndTerminalVerdictAreStatuses) {
   EXPECT_EQ(td_model_advance_to(nullptr, 1.0), TD_BAD_INPUT);
 
   // A high CoG in a tightening turn tips over: advance_to says TD_ENDED, then and at every later call.
-  const std::string tip = R"(
-vehicle: ../vehicles/gerbert_olsson_1982.yaml
-terrain: ../terrain/gerbert_olsson_1982.yaml
-duration_s: 20
-initial: {speed_mps: 1.25}
-load_transfer: quasi_static
-stability: {max_side_slip_deg: 80}
-drive:
-  type: prescribed_speeds
-  prescribed_speeds:
-    left_belt_speed_mps: {type: ramp, t0_s: 0, t1_s: 20, from: 1.25, to: 6}
-    right_belt_speed_mps: {type: ramp, t0_s: 0, t1_s: 20, from: 1.25, to: 9}
-)";
   const char* high[] = {"vehicle.cog.height_m=1.2"};
-  ASSERT_EQ(td_model_create_from_text(tip.c_str(), "<tip>", kScenarios.c_str(), high, 1, &m, error, sizeof error), TD_OK)
+  ASSERT_EQ(td_model_create_from_file(TRACKDYN_TEST_DATA_DIR "/tip_over_turn.yaml", high, 1, &m, error, sizeof error), TD_OK)
       << error;
   td_status s = TD_OK;
   double t = 0;

@@ -294,6 +294,15 @@ TEST(StepApi, CletracTorquesSetFromOutsideEqualTheSameScheduleInTheFile) {
       analysis::prepare_scenario(cletrac_turn("{type: constant, value: 0}", "{type: constant, value: 0}", 1e-6));
   const auto& in = outside.model->input_variables();
   ASSERT_EQ(in.size(), 2u);
+  {  // the schedules' values of the inputs
+    const auto file = analysis::prepare_scenario(cletrac_turn("{type: step, t0_s: 3.0, before: 167.0, after: 190.0}",
+                                                              "{type: step, t0_s: 0.5, before: 0.0, after: 304.1}", 1e-6));
+    std::vector<double> u(2);
+    file.model->scheduled_inputs(0.0, u);
+    EXPECT_EQ(u, (std::vector<double>{167.0, 0.0}));
+    file.model->scheduled_inputs(3.5, u);
+    EXPECT_EQ(u, (std::vector<double>{190.0, 304.1}));
+  }
   EXPECT_EQ(in[0].name, "engine_torque_Nm");
   EXPECT_EQ(in[0].unit, "N m");
   EXPECT_EQ(in[1].name, "brake_torque_Nm");

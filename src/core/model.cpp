@@ -12,6 +12,10 @@ const VariableList& Model::input_variables() const {
   return none;
 }
 
+void Model::scheduled_inputs(double, std::span<double> u) const {
+  for (double& v : u) v = std::numeric_limits<double>::quiet_NaN();
+}
+
 std::unique_ptr<ModelData> Model::make_data() const {
   auto d = std::make_unique<ModelData>();
   d->inputs.assign(input_variables().size(), std::numeric_limits<double>::quiet_NaN());

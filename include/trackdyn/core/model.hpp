@@ -67,6 +67,9 @@ class Model {
   virtual const VariableList& output_variables() const = 0;
   // Declared inputs that can be changed between steps from outside (NaN = model's own schedule).
   virtual const VariableList& input_variables() const;
+  // The values the model's own schedules give its inputs at t (u.size() == input_variables().size();
+  // NaN where it has none): what an input not set from outside acts with. Default: NaN.
+  virtual void scheduled_inputs(double t, std::span<double> u) const;
   // Number of event functions (constant for a model).
   virtual std::size_t event_count() const { return 0; }
 

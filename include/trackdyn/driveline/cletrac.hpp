@@ -142,6 +142,9 @@ class CletracDrive final : public DriveModel {
   }
   std::size_t do_event_count() const override;
   VariableList do_input_variables() const override;
+  std::vector<double> do_scheduled_inputs(double t) const override {
+    return {p_.engine_torque_Nm.value(t), p_.brake_torque_Nm.value(t)};
+  }
   std::optional<double> do_drive_wheel_radius() const override { return r_; }
   DriveState do_initial_state(double v0_mps) const override;
   SidePair do_belt_speeds(double t, StateRef s) const override;

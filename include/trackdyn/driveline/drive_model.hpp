@@ -103,6 +103,8 @@ class DriveModel {
   VariableList state_variables() const { return do_state_variables(); }
   // Inputs that may be set from outside between steps (they override the schedules while set).
   VariableList input_variables() const { return do_input_variables(); }
+  // The schedules' values of those inputs at t (what acts while an input is not set).
+  std::vector<double> scheduled_inputs(double t) const { return do_scheduled_inputs(t); }
   // Number of event functions (constant for a model).
   std::size_t event_count() const { return do_event_count(); }
   // Drive-wheel radius r (m) used for torques, when the drive has one.
@@ -151,6 +153,7 @@ class DriveModel {
   virtual std::size_t do_event_count() const { return 0; }
   virtual VariableList do_state_variables() const;
   virtual VariableList do_input_variables() const { return {}; }
+  virtual std::vector<double> do_scheduled_inputs(double) const { return {}; }
   virtual std::optional<double> do_drive_wheel_radius() const = 0;
   virtual DriveState do_initial_state(double v0_mps) const = 0;
   virtual SidePair do_belt_speeds(double t, StateRef s) const = 0;

@@ -39,6 +39,9 @@ class PrescribedSpeedsDrive final : public DriveModel {
   DriveState do_initial_state(double v0_mps) const override;
   SidePair do_belt_speeds(double t, StateRef s) const override;
   VariableList do_input_variables() const override;
+  std::vector<double> do_scheduled_inputs(double t) const override {
+    return {p_.left_belt_speed_mps.value(t), p_.right_belt_speed_mps.value(t)};
+  }
   void do_derivatives(double, StateRef, SidePair, std::span<double>) const override {}
   DriveOutputs do_outputs(double t, StateRef s, SidePair track_force_N) const override;
   std::vector<double> do_breakpoints() const override;
@@ -83,6 +86,9 @@ class PrescribedTorquesDrive final : public DriveModel {
   void do_derivatives(double t, StateRef s, SidePair track_force_N, std::span<double> dxdt) const override;
   VariableList do_state_variables() const override;
   VariableList do_input_variables() const override;
+  std::vector<double> do_scheduled_inputs(double t) const override {
+    return {p_.left_torque_Nm.value(t), p_.right_torque_Nm.value(t)};
+  }
   DriveOutputs do_outputs(double t, StateRef s, SidePair track_force_N) const override;
   std::vector<double> do_breakpoints() const override;
 

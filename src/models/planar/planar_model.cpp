@@ -153,6 +153,11 @@ PlanarModel::PlanarModel(PlanarVehicle vehicle, std::shared_ptr<const driveline:
   for (const auto& v : dv) outputs_.push_back(v);
 }
 
+void PlanarModel::scheduled_inputs(double t, std::span<double> u) const {
+  const auto v = drive_->scheduled_inputs(t);
+  for (std::size_t k = 0; k < u.size(); ++k) u[k] = k < v.size() ? v[k] : kNaN;
+}
+
 std::unique_ptr<sim::ModelData> PlanarModel::make_data() const {
   auto d = std::make_unique<PlanarData>();
   d->inputs.assign(inputs_.size(), kNaN);

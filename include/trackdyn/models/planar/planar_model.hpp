@@ -53,6 +53,7 @@ class PlanarModel final : public sim::Model {
   const VariableList& state_variables() const override { return states_; }
   const VariableList& output_variables() const override { return outputs_; }
   const VariableList& input_variables() const override { return inputs_; }
+  void scheduled_inputs(double t, std::span<double> u) const override;
   std::size_t event_count() const override { return drive_->event_count(); }
   std::unique_ptr<sim::ModelData> make_data() const override;
   void initial_state(sim::ModelData& data, std::span<double> x, int& mode) const override;

@@ -1,0 +1,195 @@
+#include "fmu_command.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+
+#include "../capi/stepping.hpp"
+#include "cli_common.hpp"
+#include "trackdyn/core/error.hpp"
+#include "trackdyn/core/version.hpp"
+
+namespace fs = std::filesystem;
+
+namespace trackdyn::cli {
+
+namespace {
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out.push_back(c);
+    }
+  }
+  return out;
+}
+
+// FNV-1a, 64 bit.
+std::uint64_t fnv1a(const std::string& s, std::uint64_t h) {
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// A GUID from the scenario as packaged and the model identifier: the same FMU content, the same GUID.
+std::string guid_of(const analysis::PreparedScenario& prep, const std::string& id) {
+  std::string all = id + '\n' + std::string(trackdyn::version()) + '\n';
+  for (const auto& f : prep.echo) all += f.name + '\n' + f.text + '\n';
+  const std::uint64_t a = fnv1a(all, 14695981039346656037ull), b = fnv1a(all, 1099511628211ull * 31u);
+  return fmt::format("{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}", a >> 32, (a >> 16) & 0xffff, a & 0xffff, b >> 48,
+                     b & 0xffffffffffffull);
+}
+
+std::string real_text(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "0"; }
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  if (!f) throw ConfigError(path.string(), "", "cannot write this file");
+}
+
+std::string model_description(const analysis::PreparedScenario& prep, const std::string& id, const std::string& guid) {
+  const sim::Model& m = *prep.model;
+  const auto& in = m.input_variables();
+  const auto& out = m.output_variables();
+  // Start values: an input's is its schedule's value at t = 0 (what acts until the importer sets it).
+  std::vector<double> u0(in.size());
+  m.scheduled_inputs(0.0, u0);
+  std::set<std::string> units;
+  for (const auto& v : in) units.insert(v.unit);
+  for (const auto& v : out) units.insert(v.unit);
+  std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x += fmt::format(
+      "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" generationTool=\"trackdyn "
+      "{}\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">\n",
+      xml_escape(prep.setup.name.empty() ? id : prep.setup.name), guid, xml_escape(prep.setup.description),
+      trackdyn::version());
+  x += fmt::format(
+      "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" "
+      "canInterpolateInputs=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" "
+      "canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"false\" canSerializeFMUstate=\"false\" "
+      "providesDirectionalDerivative=\"false\"/>\n",
+      id);
+  x += "  <UnitDefinitions>\n";
+  for (const auto& u : units) x += fmt::format("    <Unit name=\"{}\"/>\n", xml_escape(u));
+  x += "  </UnitDefinitions>\n";
+  x += "  <LogCategories>\n    <Category name=\"logError\"/>\n    <Category name=\"logStatusDiscard\"/>\n"
+       "    <Category name=\"logAll\"/>\n  </LogCategories>\n";
+  x += fmt::format("  <DefaultExperiment startTime=\"0\" stopTime=\"{}\" tolerance=\"{}\" stepSize=\"{}\"/>\n",
+                   prep.setup.duration_s, prep.setup.integrator.relative_tolerance,
+                   prep.setup.output_interval_s > 0 ? prep.setup.output_interval_s : 0.01);
+  x += "  <ModelVariables>\n";
+  unsigned vr = 0;
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    const auto& v = in[k];
+    const double start = u0[k];
+    x += fmt::format(
+        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"input\" variability=\"continuous\" "
+        "description=\"{}\">\n      <Real unit=\"{}\" start=\"{}\"{}{}/>\n    </ScalarVariable>\n",
+        xml_escape(capi::fmu_variable_name(true, v)), vr++, xml_escape(v.doc), xml_escape(v.unit), real_text(start),
+        std::isfinite(v.min) ? fmt::format(" min=\"{}\"", v.min) : "",
+        std::isfinite(v.max) ? fmt::format(" max=\"{}\"", v.max) : "");
+  }
+  for (const auto& v : out) {
+    const bool discrete = v.unit == "mode" || v.unit == "-";
+    x += fmt::format(
+        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"output\" variability=\"{}\" "
+        "initial=\"calculated\" description=\"{}\">\n      <Real unit=\"{}\"/>\n    </ScalarVariable>\n",
+        xml_escape(capi::fmu_variable_name(false, v)), vr++, discrete ? "discrete" : "continuous", xml_escape(v.doc),
+        xml_escape(v.unit));
+  }
+  x += "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n";
+  for (std::size_t k = 0; k < out.size(); ++k) x += fmt::format("      <Unknown index=\"{}\"/>\n", in.size() + k + 1);
+  x += "    </Outputs>\n    <InitialUnknowns>\n";
+  for (std::size_t k = 0; k < out.size(); ++k) x += fmt::format("      <Unknown index=\"{}\"/>\n", in.size() + k + 1);
+  x += "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n";
+  return x;
+}
+}  // namespace
+
+std::string stage_fmu(const analysis::PreparedScenario& prep, const std::string& id, const fs::path& binary,
+                      const fs::path& dir) {
+  bool ok = !id.empty() && !(id[0] >= '0' && id[0] <= '9');
+  for (char c : id) ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_');
+  if (!ok)
+    throw ConfigError({}, "--out", fmt::format("the FMU's name '{}' must be a C identifier (letters, digits, _)", id));
+  if (!fs::is_regular_file(binary))
+    throw ConfigError({}, "fmu", fmt::format("the FMU binary '{}' is missing (build the trackdyn_fmu target)", binary.string()));
+  const std::string guid = guid_of(prep, id);
+  fs::create_directories(dir / "binaries" / "linux64");
+  fs::create_directories(dir / "resources");
+  write_file(dir / "modelDescription.xml", model_description(prep, id, guid));
+  fs::copy_file(binary, dir / "binaries" / "linux64" / (id + ".so"), fs::copy_options::overwrite_existing);
+  for (const auto& f : prep.echo) write_file(dir / "resources" / f.name, f.text);
+  write_file(dir / "resources" / capi::kFmuGuidFile, guid + "\n");
+  return guid;
+}
+
+fs::path fmu_binary() {
+  if (const char* env = std::getenv("TRACKDYN_FMU_BINARY"); env && *env) return env;
+  if (fs::is_regular_file(TRACKDYN_FMU_BUILD_BINARY)) return TRACKDYN_FMU_BUILD_BINARY;
+  return TRACKDYN_FMU_INSTALLED_BINARY;
+}
+
+void add_fmu_command(CLI::App& app, int& exit_code) {
+  struct Options {
+    std::string scenario, out;
+    std::vector<std::string> sets;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("fmu", "package a scenario as an FMI 2.0 co-simulation FMU (docs/cosimulation.md)");
+  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
+  cmd->add_option("--out", o->out, "the FMU file to write, NAME.fmu (NAME is its model identifier)")->required();
+  cmd->add_option("--set", o->sets, "override a scenario parameter, e.g. drive.cletrac.brake_factor=1.4");
+  cmd->callback([o, &exit_code] {
+    const fs::path out(o->out);
+    if (out.extension() != ".fmu") throw UsageError(fmt::format("--out: expected a file NAME.fmu, got '{}'", o->out));
+    const auto prep = analysis::prepare_scenario(o->scenario, o->sets);
+    if (!prep.impossible.empty()) {
+      fmt::print(stderr, "trackdyn: {}: cannot be run: {}\n", o->scenario, prep.impossible);
+      exit_code = kImpossible;
+      return;
+    }
+    const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+    if (!fs::is_directory(parent))
+      throw UsageError(fmt::format("--out: the folder '{}' does not exist", parent.string()));
+    const fs::path staging = parent / (out.filename().string() + ".tmpdir");
+    const fs::path tmp = fs::absolute(parent / (out.filename().string() + ".tmp"));
+    register_temp_file(tmp);
+    fs::remove_all(staging);
+    fs::remove(tmp);
+    std::string guid;
+    int rc = 0;
+    try {
+      guid = stage_fmu(prep, out.stem().string(), fmu_binary(), staging);
+      rc = run_program({TRACKDYN_ZIP, "-q", "-r", "-X", tmp.string(), "modelDescription.xml", "binaries", "resources"},
+                       {}, staging.string());
+    } catch (...) {
+      fs::remove_all(staging);
+      throw;
+    }
+    fs::remove_all(staging);
+    if (rc != 0) {
+      fs::remove(tmp);
+      unregister_temp_file(tmp);
+      fmt::print(stderr, "trackdyn: internal error: zip ({}) failed with status {}\n", TRACKDYN_ZIP, rc);
+      exit_code = kInternal;
+      return;
+    }
+    fs::rename(tmp, out);
+    unregister_temp_file(tmp);
+    fmt::print("{}: {} inputs, {} outputs, GUID {}\n", o->out, prep.model->input_variables().size(),
+               prep.model->output_variables().size(), guid);
+    exit_code = kOk;
+  });
+}
+
+}  // namespace trackdyn::cli

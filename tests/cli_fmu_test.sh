@@ -1,0 +1,44 @@
+#!/bin/bash
+# `trackdyn fmu`: the archive holds what FMI 2.0 asks (modelDescription.xml, binaries/linux64/NAME.so, the
+# scenario in resources/), the model description declares the scenario's inputs and outputs with units,
+# and bad input is exit 2 with a message and no file left behind.
+# Usage: cli_fmu_test.sh TRACKDYN_EXE SOURCE_DIR
+set -u
+exe=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+check() { if eval "$2"; then :; else echo "FAIL: $1"; fail=1; fi; }
+
+"$exe" fmu "$src/examples/scenarios/brake_turn_kb1.4.yaml" --out "$work/brake_turn.fmu" > "$work/out.txt" 2> "$work/err.txt"
+check "exit 0" "[ $? -eq 0 ]"
+check "summary line" "grep -q '2 inputs' '$work/out.txt'"
+list=$(unzip -Z1 "$work/brake_turn.fmu")
+for f in modelDescription.xml binaries/linux64/brake_turn.so resources/scenario.yaml resources/vehicle.yaml \
+         resources/terrain.yaml resources/guid.txt; do
+  check "archive holds $f" "grep -qx '$f' <<< \"\$list\""
+done
+xml=$(unzip -p "$work/brake_turn.fmu" modelDescription.xml)
+check "FMI 2.0" "grep -q 'fmiVersion=\"2.0\"' <<< \"\$xml\""
+check "model identifier" "grep -q 'modelIdentifier=\"brake_turn\"' <<< \"\$xml\""
+check "input with unit" "grep -A1 'name=\"inputs.engine_torque_Nm\"' <<< \"\$xml\" | grep -q 'unit=\"N m\"'"
+check "input causality" "grep -q 'name=\"inputs.brake_torque_Nm\" valueReference=\"1\" causality=\"input\"' <<< \"\$xml\""
+check "output" "grep -q 'name=\"outputs.yaw_rate_radps\" valueReference=\"[0-9]*\" causality=\"output\" variability=\"continuous\"' <<< \"\$xml\""
+check "guid matches" "grep -q \"guid=\\\"\$(unzip -p '$work/brake_turn.fmu' resources/guid.txt)\\\"\" <<< \"\$xml\""
+check "stop time" "grep -q 'stopTime=\"10\"' <<< \"\$xml\""
+# the packaged scenario runs by itself
+mkdir "$work/res" && (cd "$work/res" && unzip -q "$work/brake_turn.fmu" 'resources/*')
+"$exe" run "$work/res/resources/scenario.yaml" -q > /dev/null 2>&1
+check "packaged scenario runs" "[ $? -eq 0 ]"
+
+"$exe" fmu "$src/examples/scenarios/brake_turn_kb1.4.yaml" --out "$work/bad-name.fmu" 2> "$work/err.txt"
+check "bad name exit 2" "[ $? -eq 2 ]"
+check "bad name message" "grep -q 'C identifier' '$work/err.txt'"
+"$exe" fmu "$src/examples/scenarios/brake_turn_kb1.4.yaml" --set drive.cletrac.brake_factor=-1 --out "$work/x.fmu" 2> "$work/err.txt"
+check "bad field exit 2" "[ $? -eq 2 ]"
+check "bad field named" "grep -q 'drive.cletrac.brake_factor' '$work/err.txt'"
+"$exe" fmu "$work/missing.yaml" --out "$work/y.fmu" 2> "$work/err.txt"
+check "missing file exit 2" "[ $? -eq 2 ]"
+check "nothing left behind" "[ -z \"\$(ls '$work' | grep -v -e '^brake_turn.fmu$' -e '^out.txt$' -e '^err.txt$' -e '^res$')\" ]"
+exit $fail

@@ -1,0 +1,320 @@
+// An FMI 2.0 co-simulation importer written from the standard's C signatures (capi/fmi2.h): it loads the
+// FMU's binary with dlopen, instantiates it, steps it with communication steps of 1 ms and 10 ms, and
+// compares with the native step API; misuse must be fmi2Error with a logged message.
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../capi/fmi2.h"
+#include "fmu_command.hpp"
+#include "trackdyn/scenarios/registry.hpp"
+#include "trackdyn/solver/simulator.hpp"
+
+namespace fs = std::filesystem;
+using namespace trackdyn;
+
+namespace {
+const std::string kScenarios = TRACKDYN_EXAMPLES_DIR "/scenarios/";
+
+std::vector<std::string> g_log;  // messages the FMU logged (the tests run on one thread)
+
+void logger(fmi2ComponentEnvironment, fmi2String, fmi2Status status, fmi2String category, fmi2String message, ...) {
+  char buf[2048];
+  va_list ap;
+  va_start(ap, message);
+  std::vsnprintf(buf, sizeof buf, message, ap);
+  va_end(ap);
+  g_log.push_back(std::string(category) + " [" + std::to_string(static_cast<int>(status)) + "] " + buf);
+}
+
+// An unpacked FMU: its folder, model description (GUID, value references by name) and functions.
+struct Fmu {
+  fs::path dir;
+  std::string guid, resources;
+  std::map<std::string, fmi2ValueReference> vr;
+  std::map<std::string, double> start;  // inputs' start values
+  std::vector<std::string> outputs;  // output names in value-reference order
+  fmi2ValueReference first_output = 0;
+  void* lib = nullptr;
+  fmi2InstantiateTYPE* instantiate = nullptr;
+  fmi2FreeInstanceTYPE* free_instance = nullptr;
+  fmi2SetupExperimentTYPE* setup = nullptr;
+  fmi2EnterInitializationModeTYPE* enter = nullptr;
+  fmi2ExitInitializationModeTYPE* exit = nullptr;
+  fmi2DoStepTYPE* do_step = nullptr;
+  fmi2GetRealTYPE* get_real = nullptr;
+  fmi2SetRealTYPE* set_real = nullptr;
+  fmi2TerminateTYPE* terminate = nullptr;
+  fmi2ResetTYPE* reset = nullptr;
+  fmi2GetBooleanStatusTYPE* get_boolean_status = nullptr;
+  fmi2GetVersionTYPE* version = nullptr;
+  fmi2CallbackFunctions callbacks{logger, nullptr, nullptr, nullptr, nullptr};
+
+  Fmu(const io::Document& scenario, const std::vector<std::string>& overrides, const std::string& id) {
+    dir = fs::temp_directory_path() / ("trackdyn_fmu_test_" + id + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const auto prep = analysis::prepare_scenario(scenario, overrides);
+    cli::stage_fmu(prep, id, cli::fmu_binary(), dir);
+    std::ifstream f(dir / "modelDescription.xml");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const std::string xml = ss.str();
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(xml, m, std::regex("guid=\"([^\"]+)\"")));
+    guid = m[1];
+    const std::regex var("<ScalarVariable name=\"([^\"]+)\" valueReference=\"([0-9]+)\" causality=\"(input|output)\"");
+    bool first = true;
+    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), var); it != std::sregex_iterator(); ++it) {
+      const auto r = static_cast<fmi2ValueReference>(std::stoul((*it)[2]));
+      vr[(*it)[1]] = r;
+      if ((*it)[3] == "output") {
+        if (first) first_output = r, first = false;
+        outputs.push_back((*it)[1]);
+      }
+    }
+    const std::regex input("<ScalarVariable name=\"([^\"]+)\"[^>]*causality=\"input\"[^>]*>\\s*<Real[^>]* start=\"([^\"]+)\"");
+    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), input); it != std::sregex_iterator(); ++it)
+      start[(*it)[1]] = std::stod((*it)[2]);
+    resources = "file://" + (dir / "resources").string();
+    lib = dlopen((dir / "binaries" / "linux64" / (id + ".so")).c_str(), RTLD_NOW | RTLD_LOCAL);
+    EXPECT_NE(lib, nullptr) << dlerror();
+    auto sym = [&](const char* name) {
+      void* p = lib ? dlsym(lib, name) : nullptr;
+      EXPECT_NE(p, nullptr) << name;
+      return p;
+    };
+    instantiate = reinterpret_cast<fmi2InstantiateTYPE*>(sym("fmi2Instantiate"));
+    free_instance = reinterpret_cast<fmi2FreeInstanceTYPE*>(sym("fmi2FreeInstance"));
+    setup = reinterpret_cast<fmi2SetupExperimentTYPE*>(sym("fmi2SetupExperiment"));
+    enter = reinterpret_cast<fmi2EnterInitializationModeTYPE*>(sym("fmi2EnterInitializationMode"));
+    exit = reinterpret_cast<fmi2ExitInitializationModeTYPE*>(sym("fmi2ExitInitializationMode"));
+    do_step = reinterpret_cast<fmi2DoStepTYPE*>(sym("fmi2DoStep"));
+    get_real = reinterpret_cast<fmi2GetRealTYPE*>(sym("fmi2GetReal"));
+    set_real = reinterpret_cast<fmi2SetRealTYPE*>(sym("fmi2SetReal"));
+    terminate = reinterpret_cast<fmi2TerminateTYPE*>(sym("fmi2Terminate"));
+    reset = reinterpret_cast<fmi2ResetTYPE*>(sym("fmi2Reset"));
+    get_boolean_status = reinterpret_cast<fmi2GetBooleanStatusTYPE*>(sym("fmi2GetBooleanStatus"));
+    version = reinterpret_cast<fmi2GetVersionTYPE*>(sym("fmi2GetVersion"));
+    // every function of the co-simulation interface is exported
+    for (const char* name : {"fmi2GetTypesPlatform", "fmi2SetDebugLogging", "fmi2GetInteger", "fmi2GetBoolean",
+                             "fmi2GetString", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate",
+                             "fmi2SetFMUstate", "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate",
+                             "fmi2DeSerializeFMUstate", "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives",
+                             "fmi2GetRealOutputDerivatives", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus",
+                             "fmi2GetIntegerStatus", "fmi2GetStringStatus"})
+      sym(name);
+  }
+  ~Fmu() {
+    if (lib) dlclose(lib);
+    fs::remove_all(dir);
+  }
+  Fmu(const Fmu&) = delete;
+  Fmu& operator=(const Fmu&) = delete;
+
+  fmi2Component make(const char* name = "test") {
+    return instantiate(name, fmi2CoSimulation, guid.c_str(), resources.c_str(), &callbacks, fmi2False, fmi2False);
+  }
+  std::vector<double> read_outputs(fmi2Component c) const {
+    std::vector<fmi2ValueReference> refs;
+    for (std::size_t k = 0; k < outputs.size(); ++k) refs.push_back(first_output + static_cast<fmi2ValueReference>(k));
+    std::vector<double> y(refs.size());
+    EXPECT_EQ(get_real(c, refs.data(), refs.size(), y.data()), fmi2OK);
+    return y;
+  }
+};
+
+// Largest relative output difference between the FMU and the native step API over `n` communication steps of
+// `h`, and the steps at which each run's drive mode (an output) first changed.
+struct Comparison {
+  double worst = 0.0;
+  int fmu_mode_step = -1, native_mode_step = -1;
+};
+
+Comparison compare(Fmu& fmu, const std::string& scenario, const std::vector<std::string>& overrides, double h, int n) {
+  Comparison r;
+  const auto prep = analysis::prepare_scenario(scenario, overrides);
+  sim::Simulator native(*prep.model, prep.setup.integrator);
+  native.initialize();
+  fmi2Component c = fmu.make();
+  EXPECT_NE(c, nullptr);
+  if (!c) return r;
+  EXPECT_EQ(fmu.setup(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+  EXPECT_EQ(fmu.enter(c), fmi2OK);
+  EXPECT_EQ(fmu.exit(c), fmi2OK);
+  const auto mode = find_variable(prep.model->output_variables(), "drive_mode");
+  const double mode0 = mode ? native.outputs()[*mode] : 0.0;
+  for (int k = 0; k < n; ++k) {
+    EXPECT_EQ(fmu.do_step(c, k * h, h, fmi2True), fmi2OK) << (g_log.empty() ? "" : g_log.back());
+    EXPECT_TRUE(native.advance_to((k + 1) * h));
+    const auto a = native.outputs();
+    const auto b = fmu.read_outputs(c);
+    for (std::size_t j = 0; j < a.size(); ++j)
+      if (std::isfinite(a[j]) || std::isfinite(b[j])) r.worst = std::max(r.worst, std::abs(a[j] - b[j]) / (1.0 + std::abs(a[j])));
+    if (mode && r.native_mode_step < 0 && a[*mode] != mode0) r.native_mode_step = k;
+    if (mode && r.fmu_mode_step < 0 && b[*mode] != mode0) r.fmu_mode_step = k;
+  }
+  EXPECT_EQ(fmu.terminate(c), fmi2OK);
+  fmu.free_instance(c);
+  return r;
+}
+}  // namespace
+
+TEST(Fmu, BrakeTurnMatchesTheNativeStepApiAtOneAndTenMillisecondSteps) {
+  const std::string file = kScenarios + "brake_turn_kb1.4.yaml";
+  Fmu fmu(file, {}, "brake_turn");
+  EXPECT_STREQ(fmu.version(), "2.0");
+  EXPECT_EQ(fmu.vr.at("inputs.engine_torque_Nm"), 0u);
+  EXPECT_EQ(fmu.vr.at("inputs.brake_torque_Nm"), 1u);
+  ASSERT_TRUE(fmu.vr.count("outputs.yaw_rate_radps"));
+  for (const double h : {1e-3, 1e-2}) {
+    SCOPED_TRACE(h);
+    const Comparison r = compare(fmu, file, {}, h, static_cast<int>(std::lround(4.0 / h)));
+    EXPECT_LE(r.worst, 1e-9);
+    EXPECT_GE(r.native_mode_step, 0);  // the brake locks within the run
+    EXPECT_EQ(r.fmu_mode_step, r.native_mode_step);
+  }
+}
+
+TEST(Fmu, M113SteadyTurnMatchesTheNativeStepApi) {
+  const std::string file = kScenarios + "m113_steady_turn.yaml";
+  const std::vector<std::string> overrides = {"duration_s=3"};
+  Fmu fmu(file, overrides, "m113");
+  for (const double h : {1e-3, 1e-2}) {
+    SCOPED_TRACE(h);
+    EXPECT_LE(compare(fmu, file, overrides, h, static_cast<int>(std::lround(2.0 / h))).worst, 1e-9);
+  }
+}
+
+TEST(Fmu, InputsSetThroughTheFmuActAsInTheStepApi) {
+  const std::string file = kScenarios + "brake_turn_kb1.4.yaml";
+  Fmu fmu(file, {}, "inputs");
+  const auto prep = analysis::prepare_scenario(file);
+  sim::Simulator native(*prep.model, prep.setup.integrator);
+  native.initialize();
+  fmi2Component c = fmu.make();
+  ASSERT_NE(c, nullptr);
+  const fmi2ValueReference engine = fmu.vr.at("inputs.engine_torque_Nm"), yaw = fmu.vr.at("outputs.yaw_rate_radps");
+  // An input not set reads as its schedule's value, the start value of the model description.
+  ASSERT_EQ(fmu.enter(c), fmi2OK);
+  const fmi2ValueReference brake = fmu.vr.at("inputs.brake_torque_Nm");
+  double mb = 0;
+  ASSERT_EQ(fmu.get_real(c, &brake, 1, &mb), fmi2OK);
+  std::vector<double> u0(2);
+  prep.model->scheduled_inputs(0.0, u0);
+  EXPECT_EQ(mb, u0[1]);
+  EXPECT_NEAR(fmu.start.at("inputs.brake_torque_Nm"), u0[1], 1e-9 * u0[1]);
+  EXPECT_NEAR(fmu.start.at("inputs.engine_torque_Nm"), u0[0], 1e-9 * u0[0]);
+  EXPECT_NEAR(1.4 * mb, native.output("brake_torque_Nm"), 1e-9 * mb);  // the file's kb Mbs acts on the drum
+  ASSERT_EQ(fmu.reset(c), fmi2OK);
+  const double before = 250.0;
+  ASSERT_EQ(fmu.set_real(c, &engine, 1, &before), fmi2OK);  // before initialisation: from t = 0 on
+  native.set_input("engine_torque_Nm", before);
+  ASSERT_EQ(fmu.enter(c), fmi2OK);
+  ASSERT_EQ(fmu.exit(c), fmi2OK);
+  for (int k = 0; k < 300; ++k) {
+    const double torque = 150.0 + 0.2 * k;
+    ASSERT_EQ(fmu.set_real(c, &engine, 1, &torque), fmi2OK);
+    native.set_input("engine_torque_Nm", torque);
+    ASSERT_EQ(fmu.do_step(c, k * 0.01, 0.01, fmi2True), fmi2OK);
+    ASSERT_TRUE(native.advance_to((k + 1) * 0.01));
+    double r = 0, u = 0;
+    ASSERT_EQ(fmu.get_real(c, &yaw, 1, &r), fmi2OK);
+    ASSERT_EQ(fmu.get_real(c, &engine, 1, &u), fmi2OK);
+    ASSERT_EQ(u, torque);
+    ASSERT_NEAR(r, native.output("yaw_rate_radps"), 1e-9);
+  }
+  fmu.free_instance(c);
+}
+
+TEST(Fmu, MisuseIsAnErrorWithALoggedMessage) {
+  const std::string file = kScenarios + "brake_turn_kb1.4.yaml";
+  Fmu fmu(file, {}, "misuse");
+  auto logged = [](const std::string& what) {
+    for (const auto& m : g_log)
+      if (m.find(what) != std::string::npos) return true;
+    return false;
+  };
+  g_log.clear();
+  // a wrong GUID or no resources: no instance, a message
+  EXPECT_EQ(fmu.instantiate("x", fmi2CoSimulation, "{wrong}", fmu.resources.c_str(), &fmu.callbacks, 0, 0), nullptr);
+  EXPECT_TRUE(logged("does not match")) << (g_log.empty() ? "" : g_log.back());
+  EXPECT_EQ(fmu.instantiate("x", fmi2ModelExchange, fmu.guid.c_str(), fmu.resources.c_str(), &fmu.callbacks, 0, 0), nullptr);
+  EXPECT_TRUE(logged("co-simulation only"));
+  EXPECT_EQ(fmu.instantiate("x", fmi2CoSimulation, fmu.guid.c_str(), "file:///no/such/folder", &fmu.callbacks, 0, 0), nullptr);
+  EXPECT_TRUE(logged("/no/such/folder"));
+
+  fmi2Component c = fmu.make();
+  ASSERT_NE(c, nullptr);
+  g_log.clear();
+  EXPECT_EQ(fmu.do_step(c, 0.0, 1e-3, fmi2True), fmi2Error);  // before initialisation
+  EXPECT_TRUE(logged("fmi2DoStep: not allowed in state 'instantiated'")) << (g_log.empty() ? "" : g_log.back());
+  ASSERT_EQ(fmu.enter(c), fmi2OK);
+  ASSERT_EQ(fmu.exit(c), fmi2OK);
+  EXPECT_EQ(fmu.do_step(c, 0.0, -1e-3, fmi2True), fmi2Error);  // a negative step
+  EXPECT_TRUE(logged("expected a communication step size >= 0 s, got -0.001"));
+  EXPECT_EQ(fmu.do_step(c, 0.5, 1e-3, fmi2True), fmi2Error);  // not the FMU's time
+  EXPECT_TRUE(logged("is not the FMU's time"));
+  const fmi2ValueReference yaw = fmu.vr.at("outputs.yaw_rate_radps"), brake = fmu.vr.at("inputs.brake_torque_Nm");
+  const double one = 1.0, nan = std::nan(""), negative = -1.0;
+  EXPECT_EQ(fmu.set_real(c, &yaw, 1, &one), fmi2Error);  // a set of an output
+  EXPECT_TRUE(logged("'outputs.yaw_rate_radps' (value reference")) << (g_log.empty() ? "" : g_log.back());
+  EXPECT_TRUE(logged("is an output; only inputs can be set"));
+  EXPECT_EQ(fmu.set_real(c, &brake, 1, &nan), fmi2Error);
+  EXPECT_TRUE(logged("'inputs.brake_torque_Nm': expected a finite value"));
+  EXPECT_EQ(fmu.set_real(c, &brake, 1, &negative), fmi2Error);
+  EXPECT_TRUE(logged("brake_torque_Nm"));
+  const fmi2ValueReference beyond = 100000;
+  double v = 0;
+  EXPECT_EQ(fmu.get_real(c, &beyond, 1, &v), fmi2Error);
+  EXPECT_TRUE(logged("no variable with value reference 100000"));
+  // after all that the instance still steps; reset starts it again from t = 0
+  EXPECT_EQ(fmu.do_step(c, 0.0, 0.5, fmi2True), fmi2OK);
+  double r1 = 0;
+  EXPECT_EQ(fmu.get_real(c, &yaw, 1, &r1), fmi2OK);
+  EXPECT_EQ(fmu.terminate(c), fmi2OK);
+  EXPECT_EQ(fmu.do_step(c, 0.5, 0.5, fmi2True), fmi2Error);  // after terminate
+  EXPECT_EQ(fmu.reset(c), fmi2OK);
+  ASSERT_EQ(fmu.enter(c), fmi2OK);
+  ASSERT_EQ(fmu.exit(c), fmi2OK);
+  EXPECT_EQ(fmu.do_step(c, 0.0, 0.5, fmi2True), fmi2OK);
+  double r2 = 1;
+  EXPECT_EQ(fmu.get_real(c, &yaw, 1, &r2), fmi2OK);
+  EXPECT_EQ(r1, r2);
+  EXPECT_GT(std::abs(r1), 0.1);
+  fmi2Boolean terminated = fmi2True;
+  EXPECT_EQ(fmu.get_boolean_status(c, fmi2Terminated, &terminated), fmi2OK);
+  EXPECT_EQ(terminated, fmi2False);
+  fmu.free_instance(c);
+}
+
+TEST(Fmu, ATerminalVerdictDiscardsTheStepWithItsReason) {
+  // A high CoG in a tightening turn tips over: the FMU says fmi2Discard, logs why, and reports terminated.
+  Fmu fmu(TRACKDYN_TEST_DATA_DIR "/tip_over_turn.yaml", {"vehicle.cog.height_m=1.2"}, "tip");
+  fmi2Component c = fmu.make();
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(fmu.enter(c), fmi2OK);
+  ASSERT_EQ(fmu.exit(c), fmi2OK);
+  g_log.clear();
+  fmi2Status s = fmi2OK;
+  int k = 0;
+  for (; k < 2000 && s == fmi2OK; ++k) s = fmu.do_step(c, k * 0.01, 0.01, fmi2True);
+  ASSERT_EQ(s, fmi2Discard);
+  EXPECT_LT(k, 1900);
+  ASSERT_FALSE(g_log.empty());
+  EXPECT_NE(g_log.back().find("tips over"), std::string::npos) << g_log.back();
+  fmi2Boolean terminated = fmi2False;
+  EXPECT_EQ(fmu.get_boolean_status(c, fmi2Terminated, &terminated), fmi2OK);
+  EXPECT_EQ(terminated, fmi2True);
+  EXPECT_EQ(fmu.terminate(c), fmi2OK);
+  fmu.free_instance(c);
+}
