@@ -139,7 +139,7 @@ check "--gradient 5% ok" run 0 steady "$veh" -n 2 --gradient 5%
 check "--gradient 3deg ok" run 0 steady "$veh" -n 2 --gradient 3deg
 check "unknown command exit 2" run 2 fly
 check "unknown command named" contains "$err" "unknown command 'fly'"
-check "commands listed" contains "$err" "steady, columns, run, stationary, study, sweep, schema"
+check "commands listed" contains "$err" "steady, columns, run, stationary, study, sweep, fmu, schema"
 check "--out '' (steady) exit 2" run 2 steady "$veh" -n 2 --out ""
 check "--out '' named" contains "$err" "--out: expected a folder name"
 check "--out '' (run) exit 2" run 2 run "$bt" --out ""
