@@ -4,7 +4,7 @@ include(GoogleTest)
 file(GLOB TRACKDYN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # The CLI's library too: its option parsing, output naming and temp-file registry have unit tests.
 add_executable(trackdyn_tests ${TRACKDYN_TEST_SOURCES})
-target_link_libraries(trackdyn_tests PRIVATE trackdyn trackdyn_cli_lib GTest::gtest_main trackdyn_warnings fmt::fmt)
+target_link_libraries(trackdyn_tests PRIVATE trackdyn trackdyn_cli_lib trackdyn_c GTest::gtest_main trackdyn_warnings fmt::fmt)
 target_compile_definitions(trackdyn_tests PRIVATE
   TRACKDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   TRACKDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -17,6 +17,9 @@ add_test(NAME cli.contract COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.
 add_test(NAME cli.shear_cells COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_shear_cells_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 # Hostile inputs (issue 7): each ends in exit 0, 2 or 3 with a message naming file and field, in < 10 s.
 add_test(NAME cli.hardening COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_hardening_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
+
+# `trackdyn fmu`: the archive's contents and model description, bad input.
+add_test(NAME cli.fmu COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_fmu_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 
 # `trackdyn sweep`: outputs, per-case status, bad study files, threads; with MPI, two ranks = one process.
 add_test(NAME cli.sweep COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})

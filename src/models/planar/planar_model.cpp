@@ -153,6 +153,11 @@ PlanarModel::PlanarModel(PlanarVehicle vehicle, std::shared_ptr<const driveline:
   for (const auto& v : dv) outputs_.push_back(v);
 }
 
+void PlanarModel::scheduled_inputs(double t, std::span<double> u) const {
+  const auto v = drive_->scheduled_inputs(t);
+  for (std::size_t k = 0; k < u.size(); ++k) u[k] = k < v.size() ? v[k] : kNaN;
+}
+
 std::unique_ptr<sim::ModelData> PlanarModel::make_data() const {
   auto d = std::make_unique<PlanarData>();
   d->inputs.assign(inputs_.size(), kNaN);
@@ -249,14 +254,16 @@ sim::ModeChange PlanarModel::handle_event(std::size_t k, double t, std::span<dou
                                           sim::ModelData& data) const {
   auto& d = static_cast<PlanarData&>(data);
   const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr);
-  const auto ch = drive_->handle_event(k, t, x.subspan(drive_slice_.offset, drive_slice_.size), mode, drive_forces(e));
+  const auto ch = drive_->handle_event(k, t, x.subspan(drive_slice_.offset, drive_slice_.size), mode, drive_forces(e),
+                                       data.inputs);
   return {ch.changed, ch.from, ch.to, std::string(ch.what)};
 }
 
 sim::ModeChange PlanarModel::resolve_mode(double t, std::span<double> x, int& mode, sim::ModelData& data) const {
   auto& d = static_cast<PlanarData&>(data);
   const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr);
-  const auto ch = drive_->resolve_mode(t, x.subspan(drive_slice_.offset, drive_slice_.size), mode, drive_forces(e));
+  const auto ch = drive_->resolve_mode(t, x.subspan(drive_slice_.offset, drive_slice_.size), mode, drive_forces(e),
+                                       data.inputs);
   return {ch.changed, ch.from, ch.to, std::string(ch.what)};
 }
 
