@@ -36,7 +36,8 @@ import traceback
 import yaml
 
 PAGES = ["README.md", "docs/tutorial.md", "docs/python.md", "docs/sweep.md", "docs/steady_state.md",
-         "docs/track_module.md", "docs/transient.md", "docs/shear_cells.md", "docs/ride.md", "docs/driveline.md"]
+         "docs/track_module.md", "docs/transient.md", "docs/shear_cells.md", "docs/ride.md", "docs/driveline.md",
+         "docs/cosimulation.md"]
 LANGS = {"sh", "python", "yaml"}
 FENCE = re.compile(r"^( *)```(\w*)\s*$")
 MARK = re.compile(r"^\s*<!--\s*doc-test:\s*(.*?)\s*-->\s*$")
