@@ -51,11 +51,15 @@ TEST(Provenance, EchoOfEveryBundledScenarioPreparesToTheSameInputs) {
     ASSERT_FALSE(a.echo.empty()) << f;
     EXPECT_EQ(a.echo.front().name, "scenario.yaml");
     const auto b = analysis::prepare_scenario(write_echo(a, e.path().stem().string()).string());
-    // Equal apart from the file references themselves (now the files beside the echo).
+    // Equal apart from the file references themselves (now the files beside the echo) and the name,
+    // which in the echo records the overrides it was made with (issue 18: a fixed "kb = 1.3" would lie).
     auto ja = nlohmann::json::parse(a.inputs_json), jb = nlohmann::json::parse(b.inputs_json);
+    EXPECT_EQ(jb["scenario"]["name"].get<std::string>(),
+              ja["scenario"]["name"].get<std::string>() + " [with " + sets[0] + ", " + sets[1] + ", " + sets[2] + "]")
+        << f;
     for (auto* j : {&ja, &jb}) {
       auto& sc = (*j)["scenario"];
-      for (const char* k : {"vehicle", "terrain"}) sc.erase(k);
+      for (const char* k : {"vehicle", "terrain", "name"}) sc.erase(k);
       if (sc.contains("ground"))
         for (const char* k : {"soil", "road_csv"}) sc["ground"].erase(k);
     }
