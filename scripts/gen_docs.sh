@@ -36,6 +36,7 @@ bin="${1:-$here/build/trackdyn}"
   echo "columns follow the drive."
   for s in "brake_turn_kb1.3.yaml|planar model, Cletrac drive, 6 road wheels (examples/scenarios/brake_turn_kb1.3.yaml)|" \
            "brake_turn_kb1.3.yaml|planar model with load_transfer: suspension and the bristle contact|--set load_transfer=suspension --set contact.model=bristle" \
+           "soft_m113_lete_sand_steady_turn.yaml|planar model, soft_soil contact (examples/scenarios/soft_m113_lete_sand_steady_turn.yaml)|" \
            "ride_grade_e_sandy_loam_60kmh.yaml|ride model (examples/scenarios/ride_grade_e_sandy_loam_60kmh.yaml)|"; do
     IFS='|' read -r file title sets <<< "$s"
     echo

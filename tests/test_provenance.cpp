@@ -55,7 +55,7 @@ TEST(Provenance, EchoOfEveryBundledScenarioPreparesToTheSameInputs) {
     auto ja = nlohmann::json::parse(a.inputs_json), jb = nlohmann::json::parse(b.inputs_json);
     for (auto* j : {&ja, &jb}) {
       auto& sc = (*j)["scenario"];
-      for (const char* k : {"vehicle", "terrain"}) sc.erase(k);
+      for (const char* k : {"vehicle", "terrain", "soil"}) sc.erase(k);
       if (sc.contains("ground"))
         for (const char* k : {"soil", "road_csv"}) sc["ground"].erase(k);
     }

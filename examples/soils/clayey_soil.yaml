@@ -11,3 +11,4 @@ friction_angle_deg: 13
 shear_deformation_modulus_m: 0.025   # assumed
 unloading_k0_N_per_m3: 0
 unloading_Au_N_per_m4: 503.0e6       # assumed
+bulk_density_kg_per_m3: 1800          # assumed: typical of a moist clay (bulldozing resistance of soft_soil only)

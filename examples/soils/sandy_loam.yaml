@@ -14,3 +14,4 @@ friction_angle_deg: 29
 shear_deformation_modulus_m: 0.025   # assumed
 unloading_k0_N_per_m3: 0
 unloading_Au_N_per_m4: 503.0e6       # assumed (LETE sand value)
+bulk_density_kg_per_m3: 1600          # assumed: typical of a moist loam (bulldozing resistance of soft_soil only)

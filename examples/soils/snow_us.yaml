@@ -11,3 +11,4 @@ friction_angle_deg: 19.7
 shear_deformation_modulus_m: 0.03    # assumed
 unloading_k0_N_per_m3: 0
 unloading_Au_N_per_m4: 100.0e6       # assumed
+bulk_density_kg_per_m3: 350          # assumed: typical of settled snow (bulldozing resistance of soft_soil only)

@@ -15,6 +15,7 @@ source: >-
   one shoe pitch (2.822 m), pretension 10 kN.
 mass_kg: 11343
 yaw_radius_of_gyration_m: 1.5936   # sqrt(28805.57 / 11343)
+ground_clearance_m: 0.43           # assumed: published M113A2/A3 specification (17 in)
 cog:
   x_m: 0.0
   y_m: 0.0

@@ -11,6 +11,11 @@ const VariableList& ContactModel::state_variables() const {
   return none;
 }
 
+const VariableList& ContactModel::diagnostic_variables() const {
+  static const VariableList none;
+  return none;
+}
+
 void ContactModel::initial_state(std::span<double> x) const { std::fill(x.begin(), x.end(), 0.0); }
 
 bool ContactModel::prepare(const TrackKinematics&, std::span<const double>, std::span<double>, LoadFreePart&) const {

@@ -315,30 +315,12 @@ TrackForces ShearCellsContact::evaluate_prepared(const TrackKinematics& k, const
       m -= pa * sm[q];
     }
   };
-  // The track tension that moves load off the end wheels is this track's own longitudinal force: a
-  // fixed point solved here on the per-wheel sums (a few O(n) passes), starting from the hull's value.
-  double fx = 0.0, fy = 0.0, m = 0.0;
-  double tension = std::isfinite(load.tension_force_N) ? load.tension_force_N : 0.0;
-  LoadStatus status = LoadStatus::Linear;
-  const bool tension_matters = geom_.front_track_angle_rad > 0.0 || geom_.rear_track_angle_rad > 0.0;
-  // F(T) is piecewise linear in T (linear while no wheel lifts off and T keeps its sign), so secant
-  // steps on r(T) = F(T) - T end in two or three passes; plain fixed-point steps as the fallback.
-  const double tol = 1e-12 * (std::abs(load.normal_load_N) + 1.0);
-  double t_prev = 0.0, r_prev = 0.0;
-  for (int it = 0; it < 50; ++it) {
-    status = wheel_loads({load.normal_load_N, load.load_centre_x_m, tension}, std::span<double>(N, n));
+  // The track tension that moves load off the end wheels is this track's own longitudinal force.
+  double fx = 0.0, fy = 0.0, m = 0.0, tension = 0.0;
+  const LoadStatus status = solve_wheel_loads(load, std::span<double>(N, n), tension, [&] {
     forces(fx, fy, m);
-    const double r = fx - tension;
-    if (!tension_matters || std::abs(r) <= tol) break;
-    double next = fx;
-    if (it > 0 && r != r_prev) {
-      const double secant = tension - r * (tension - t_prev) / (r - r_prev);
-      if (std::isfinite(secant)) next = secant;
-    }
-    t_prev = tension;
-    r_prev = r;
-    tension = next;
-  }
+    return fx;
+  });
   TrackForces f;
   f.longitudinal_N = fx;
   f.lateral_N = fy;

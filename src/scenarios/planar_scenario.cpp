@@ -13,6 +13,7 @@
 #include "trackdyn/models/planar/planar_model.hpp"
 #include "trackdyn/io/cache.hpp"
 #include "trackdyn/io/files.hpp"
+#include "trackdyn/scenarios/files.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -55,10 +56,11 @@ PreparedRun prepare_run(const io::Document& doc, const std::vector<std::string>&
   const std::string& scenario_file = doc.label;
   r.scenario_file = scenario_file;
   // vehicle.<path>=v and terrain.<path>=v go to those files' structs, everything else to the scenario.
-  std::vector<std::string> own, veh, ter;
+  std::vector<std::string> own, veh, ter, soil;
   for (const auto& kv : overrides) {
     if (kv.rfind("vehicle.", 0) == 0) veh.push_back(kv.substr(8));
     else if (kv.rfind("terrain.", 0) == 0) ter.push_back(kv.substr(8));
+    else if (kv.rfind("soil.", 0) == 0) soil.push_back(kv.substr(5));
     else own.push_back(kv);
   }
   auto reader = io::YamlReader::open(doc);
@@ -71,6 +73,16 @@ PreparedRun prepare_run(const io::Document& doc, const std::vector<std::string>&
       load_part<Vehicle>(reader, doc, "vehicle", s.vehicle_file, veh, [](const std::string& f, const auto& o) { return load_vehicle(f, o); });
   std::tie(r.terrain, terrain_file) =
       load_part<Terrain>(reader, doc, "terrain", s.terrain_file, ter, [](const std::string& f, const auto& o) { return load_terrain(f, o); });
+  std::string soil_file;
+  const bool soil_inline = s.soil_file.empty() && reader.inline_mapping("soil").has_value();
+  if (!s.soil_file.empty() || soil_inline) {
+    soft::Soil loaded;
+    std::tie(loaded, soil_file) = load_part<soft::Soil>(reader, doc, "soil", s.soil_file, soil,
+                                                        [](const std::string& f, const auto& o) { return soft::load_soil(f, o); });
+    r.soil = std::move(loaded);
+  } else if (!soil.empty()) {
+    throw ConfigError(scenario_file, "soil", fmt::format("'--set soil.{}' but the scenario names no soil", soil.front()));
+  }
   // The drive first: its drive-wheel radius (when it has one) is the model's, so the built model is
   // never patched afterwards.
   std::optional<double> drive_radius;
@@ -83,12 +95,14 @@ PreparedRun prepare_run(const io::Document& doc, const std::vector<std::string>&
     const auto& entry = analysis::contact_model(s.contact.model.token);
     const Vehicle& vehicle = r.vehicle;
     const schema::ParamBlock& params = *s.contact.model.params;
+    const analysis::ContactGround ground{r.terrain, r.soil};
     r.model = make_planar_vehicle(r.vehicle, r.terrain, s.slope, s.load_transfer, s.contact.law,
                                   s.contact.regularisation_speed_mps, drive_radius,
-                                  [&](const contact::TrackModuleParams& g) { return entry.build(g, vehicle, params); });
+                                  [&](const contact::TrackModuleParams& g) { return entry.build(g, vehicle, ground, params); });
   } catch (const ConfigError& e) {
     const bool in_vehicle = e.field().rfind("vehicle.", 0) == 0, in_terrain = e.field().rfind("terrain.", 0) == 0;
-    throw e.with_file(in_vehicle ? vehicle_file : in_terrain ? terrain_file : scenario_file);
+    const bool in_soil = e.field().rfind("soil.", 0) == 0 && !soil_file.empty();
+    throw e.with_file(in_vehicle ? vehicle_file : in_terrain ? terrain_file : in_soil ? soil_file : scenario_file);
   }
 
   driveline::DriveConfig drive = s.drive;
@@ -183,6 +197,7 @@ analysis::PreparedScenario prepare_planar(const io::Document& scenario, const st
     j["scenario"] = io::to_json(r.scenario);
     j["vehicle"] = io::to_json(r.vehicle);
     j["terrain"] = io::to_json(r.terrain);
+    if (r.soil) j["soil"] = io::to_json(*r.soil);
     if (!r.calibration.empty()) {
       nlohmann::json c = nlohmann::json::object();
       for (const auto& [k, v] : r.calibration) c[k] = v;
@@ -194,8 +209,10 @@ analysis::PreparedScenario prepare_planar(const io::Document& scenario, const st
     nlohmann::json echo = j["scenario"];
     echo["vehicle"] = "vehicle.yaml";
     echo["terrain"] = "terrain.yaml";
+    if (r.soil) echo["soil"] = "soil.yaml";
     p.echo = {{"scenario.yaml", echo.dump(2) + "\n"}, {"vehicle.yaml", j["vehicle"].dump(2) + "\n"},
               {"terrain.yaml", j["terrain"].dump(2) + "\n"}};
+    if (r.soil) p.echo.push_back({"soil.yaml", j["soil"].dump(2) + "\n"});
   }
   using K = analysis::SummaryStat::Kind;
   // State outputs only, so a run that keeps nothing but its summary (a sweep case) samples no forces.

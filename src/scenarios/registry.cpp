@@ -8,6 +8,7 @@
 
 #include "trackdyn/contact/bristle.hpp"
 #include "trackdyn/contact/shear_cells.hpp"
+#include "trackdyn/contact/soft_soil.hpp"
 #include "trackdyn/scenarios/planar_scenario.hpp"
 #include "trackdyn/io/param_block_impl.hpp"
 #include "trackdyn/io/yaml.hpp"
@@ -23,12 +24,19 @@ struct NoParams {
   void visit(V&) {}
 };
 
-template <class P, class Build>
+// `build(geometry, vehicle, params)` for hard-ground models; with `needs_soil`,
+// `build(geometry, vehicle, ground, params)` (the scenario must name a soil).
+template <class P, bool NeedsSoil = false, class Build>
 ContactEntry contact_entry(std::string_view name, std::string_view doc, Build build) {
   return {name, doc, [] { return io::make_block<P>(); },
-          [build](const contact::TrackModuleParams& g, const Vehicle& v, const schema::ParamBlock& p) {
-            return std::shared_ptr<const contact::ContactModel>(build(g, v, io::block_value<P>(p)));
-          }};
+          [build](const contact::TrackModuleParams& g, const Vehicle& v, const ContactGround& ground,
+                  const schema::ParamBlock& p) {
+            if constexpr (NeedsSoil)
+              return std::shared_ptr<const contact::ContactModel>(build(g, v, ground, io::block_value<P>(p)));
+            else
+              return std::shared_ptr<const contact::ContactModel>(build(g, v, io::block_value<P>(p)));
+          },
+          NeedsSoil};
 }
 
 template <class Scenario>
@@ -74,6 +82,17 @@ const std::vector<ContactEntry>& contact_models() {
           [](const contact::TrackModuleParams& g, const Vehicle& v, const contact::ShearCellsParams& p) {
             return contact::make_shear_cells_contact(g, v, p);
           }),
+      contact_entry<contact::SoftSoilParams, true>(
+          "soft_soil",
+          "shear cells on a Bekker/Wong soil (the scenario's soil:): sinkage, Janosi shear with cohesion, compaction and "
+          "bulldozing resistance, ruts in a terrain memory",
+          [](const contact::TrackModuleParams& g, const Vehicle& v, const ContactGround& ground,
+             const contact::SoftSoilParams& p) {
+            if (!ground.soil)
+              throw ConfigError({}, "soil", "the soft_soil contact model needs a soil: name a soil file (soil: FILE) "
+                                            "or give its fields inline in the scenario");
+            return contact::make_soft_soil_contact(g, v, *ground.soil, ground.terrain.gravity_mps2, p);
+          }),
   };
   return list;
 }
@@ -93,7 +112,7 @@ const std::vector<ModelEntry>& models() {
   static const std::vector<ModelEntry> list = {
       {"planar", "rigid hull in the ground plane on two contact models, with a drive (Thuvesen 1997)",
        dynamics::prepare_planar, describe_scenario<dynamics::Scenario>,
-       describe_with<dynamics::Scenario, Vehicle, Terrain>({"vehicle", "terrain"})},
+       describe_with<dynamics::Scenario, Vehicle, Terrain, soft::Soil>({"vehicle", "terrain", "soil"})},
       {"ride", "half vehicle (hull heave/pitch, road wheels) on soft random terrain with soil memory (Li & Tang 2015)",
        soft::prepare_ride_scenario, describe_scenario<soft::RideScenario>,
        describe_with<soft::RideScenario, soft::RideVehicle, soft::Soil>({"vehicle", "soil"})},

@@ -26,8 +26,9 @@ Soil elastic_ground(double k, double mu) {
   return s;
 }
 
-SoilLaw make_soil_law(const Soil& s, double b) {
+SoilLaw make_soil_law(const Soil& s, double b, double g) {
   SoilLaw law;
+  law.unit_weight = s.bulk_density_kg_per_m3 * g;
   law.k_eq = s.k_c / b + s.k_phi;
   law.n = s.n;
   law.k0 = s.unloading_k0_N_per_m3;

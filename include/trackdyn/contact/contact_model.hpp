@@ -16,6 +16,7 @@
 #include <array>
 #include <cstddef>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "trackdyn/contact/track_module.hpp"
@@ -59,6 +60,30 @@ class ContactModel {
                                         WheelForce* wheels = nullptr) const;
   // Elastic energy stored in the contact (J) for energy balances; 0 for rigid-friction models.
   virtual double stored_energy_J(std::span<const double> /*x*/, const TrackLoad& /*load*/) const { return 0.0; }
+
+  // ---- terrain memory (soft ground) ----
+  // True for models that read the terrain memory (TrackKinematics::ruts) and press it: the planar
+  // model then keeps one grid for both tracks, of this spacing, and calls press() after every
+  // accepted step for each track (the only place the memory changes).
+  virtual bool uses_terrain_memory() const { return false; }
+  virtual double terrain_grid_spacing_m() const { return 0.05; }
+  virtual std::size_t terrain_grid_max_tiles() const { return 4096; }
+  // `dt_s`: the accepted step just taken (the ground the track left during it is pressed).
+  virtual void press(const TrackKinematics& /*k*/, const TrackLoad& /*load*/, std::span<const double> /*x*/,
+                     double /*dt_s*/, soft::RutGrid& /*ruts*/) const {}
+
+  // ---- per-track diagnostics (outputs `left_<name>`, `right_<name>` of the planar model) ----
+  virtual const VariableList& diagnostic_variables() const;
+  // Writes diagnostic_variables().size() values at (k, load, x); `load.tension_force_N` is the track's
+  // longitudinal force F_L.
+  virtual void diagnostics(const TrackKinematics& /*k*/, const TrackLoad& /*load*/, std::span<const double> /*x*/,
+                           std::span<double> /*out*/) const {}
+  // Why this track cannot go on (a physical verdict that ends the run: the hull's belly on the ground
+  // in a rut deeper than the ground clearance), "" if it can.
+  virtual std::string immobilised(const TrackKinematics& /*k*/, const TrackLoad& /*load*/,
+                                  std::span<const double> /*x*/) const {
+    return {};
+  }
 
  protected:
   ContactModel() = default;

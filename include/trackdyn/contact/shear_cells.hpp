@@ -15,6 +15,7 @@
 // Stress: tau = -p (mu_L u_x, mu_T u_y), u = sat(s + T_d ds/dt) (|u| <= 1; the damping term acts only
 // while the states change, see docs). Track axes as contact_model.hpp (x forward, y left, origin C).
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -126,6 +127,19 @@ class ShearCellsContact final : public ContactModel {
   LoadStatus wheel_loads(const TrackLoad& load, std::span<double> loads_N) const;
   // Front and rear free-span tensions for a longitudinal track force F (N): {front, rear}.
   std::array<double, 2> span_tensions(double longitudinal_force_N) const;
+  // The wheel loads at the track's own longitudinal force: the span tensions that move load off the end
+  // wheels come from F_L, which depends on the loads. `fx()` returns F_L for the loads just written into
+  // N. Secant steps on r(T) = F_L(T) - T (piecewise linear: two or three passes), starting from the
+  // hull's value load.tension_force_N. Returns the load status; N and `tension` hold the solution.
+  template <class Fx>
+  LoadStatus solve_wheel_loads(const TrackLoad& load, std::span<double> N, double& tension, Fx&& fx) const;
+  // Cell layout: the road wheel whose load column ix carries (-1: none), cell centres, the pressure
+  // under wheel w for its load N_w (uniform over its cells).
+  int column_wheel(std::size_t ix) const { return column_wheel_[ix]; }
+  double cell_x_m(std::size_t ix) const { return xc_[ix]; }
+  double cell_y_m(std::size_t iy) const { return yc_[iy]; }
+  double cell_area_m2() const { return area_; }
+  double wheel_pressure_Pa(std::size_t w, double load_N) const { return load_N * inv_wheel_area_[w]; }
   // Per-cell diagnostics (out.size() == cell_count()), cell index = iy * cells_x() + ix, ix from the rear.
   void cells(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
              std::span<CellDiagnostics> out) const;
@@ -161,6 +175,33 @@ class ShearCellsContact final : public ContactModel {
   double wheel_mean_x_ = 0, wheel_sxx_ = 0;     // mean wheel position and sum of squared deviations
   VariableList states_;
 };
+
+template <class Fx>
+LoadStatus ShearCellsContact::solve_wheel_loads(const TrackLoad& load, std::span<double> N, double& tension,
+                                                Fx&& fx) const {
+  tension = std::isfinite(load.tension_force_N) ? load.tension_force_N : 0.0;
+  LoadStatus status = LoadStatus::Linear;
+  const bool tension_matters = geom_.front_track_angle_rad > 0.0 || geom_.rear_track_angle_rad > 0.0;
+  const double tol = 1e-12 * (std::abs(load.normal_load_N) + 1.0);
+  double t_prev = 0.0, r_prev = 0.0;
+  for (int it = 0; it < 50; ++it) {
+    TrackLoad at = load;
+    at.tension_force_N = tension;
+    status = wheel_loads(at, N);
+    const double f = fx();
+    const double r = f - tension;
+    if (!tension_matters || std::abs(r) <= tol) break;
+    double next = f;
+    if (it > 0 && r != r_prev) {
+      const double secant = tension - r * (tension - t_prev) / (r - r_prev);
+      if (std::isfinite(secant)) next = secant;
+    }
+    t_prev = tension;
+    r_prev = r;
+    tension = next;
+  }
+  return status;
+}
 
 // The contact factory of the registry: geometry shared with the hull, the vehicle's running gear and
 // shoe width, and this model's parameters. ConfigError names vehicle.track.* / shear_cells.* fields.

@@ -13,6 +13,10 @@
 #include "trackdyn/core/terrain.hpp"
 #include "trackdyn/core/vehicle.hpp"
 
+namespace trackdyn::soft {
+class RutGrid;  // terrain memory (terrain/rut_grid.hpp)
+}  // namespace trackdyn::soft
+
 namespace trackdyn::contact {
 
 // Most road wheels one module may have: evaluate() keeps the loads in a stack buffer of this size
@@ -42,6 +46,12 @@ struct TrackKinematics {
   double vy_mps = 0.0;       // velocity of C across the track
   double yaw_rate_radps = 0.0;
   double belt_speed_mps = 0.0;  // v_rel: assembly relative to pads, + when driving forward (eq. 3.4)
+  // Where C is on the ground (ground axes X, Y) and the heading of the track's x axis from X: contact
+  // models with terrain memory (soft_soil) place their cells on the ground with it; others ignore it.
+  double ground_x_m = 0.0, ground_y_m = 0.0, heading_rad = 0.0;
+  // The terrain memory (ruts) the contact reads, or none (virgin ground). Read-only here: it changes
+  // only after accepted steps (ContactModel::press).
+  const soft::RutGrid* ruts = nullptr;
 };
 
 struct TrackLoad {
@@ -65,9 +75,14 @@ struct WheelForce {
 };
 
 struct TrackForces {
-  double longitudinal_N = 0.0;  // F_L
+  // F_L: the longitudinal force the ground exerts through the belt (what the drive wheel reacts).
+  double longitudinal_N = 0.0;
   double lateral_N = 0.0;       // F_T
   double moment_Nm = 0.0;       // M about C (about +z)
+  // Longitudinal ground force on the track that does not pass through the belt (soft soil: the
+  // compaction resistance of the rut, pressing on the running gear), + forward; acts on the hull like
+  // the rolling resistance. Its moment about C is in moment_Nm. 0 on hard ground.
+  double motion_resistance_N = 0.0;
   double drive_torque_Nm = 0.0;  // M_drive = F_L * D/2 (eq. 3.17)
   // Spin pole (instantaneous centre of the pads' sliding motion) in track axes.
   bool spin_pole_at_infinity = true;  // |yaw rate| below 1e-12 rad/s

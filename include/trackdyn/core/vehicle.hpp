@@ -137,6 +137,7 @@ struct Vehicle {
   std::string source;  // where the numbers come from
   double mass_kg = std::nan("");
   double yaw_radius_of_gyration_m = 0.0;  // 0: not given (transient models require it)
+  std::optional<double> ground_clearance_m;  // hull belly above the ground (soft soil: immobilised beyond it)
   CentreOfGravity cog;
   Track track;
   Driveline driveline;
@@ -149,6 +150,10 @@ struct Vehicle {
     v.field("mass_kg", mass_kg, {.unit = "kg", .doc = "vehicle mass (the largest tracked machines, bucket-wheel excavators, weigh about 1.4e7 kg)", .min = 0.0, .max = 1e8, .min_open = true, .required = true, .plausible_min = 100.0, .plausible_max = 2e5});
     v.field("yaw_radius_of_gyration_m", yaw_radius_of_gyration_m,
             {.unit = "m", .doc = "radius of gyration about the vertical axis through the CoG (0 = not given)", .min = 0.0, .max = 1e3, .plausible_min = 0.1, .plausible_max = 10.0, .zero_is_unset = true});
+    v.field("ground_clearance_m", ground_clearance_m,
+            {.unit = "m", .doc = "height of the hull's belly above the ground; on soft soil (contact: soft_soil) a rut "
+                                 "deeper than this leaves the vehicle immobilised (absent: not checked)",
+             .min = 0.0, .max = 100.0, .min_open = true, .plausible_min = 0.05, .plausible_max = 2.0});
     v.group("cog", cog, "centre of gravity");
     v.group("track", track, "one track (both tracks are alike)");
     v.group("driveline", driveline, "driveline and steering transmission");

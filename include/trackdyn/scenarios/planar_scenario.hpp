@@ -14,6 +14,7 @@
 #include "trackdyn/models/planar/simulation.hpp"
 #include "trackdyn/models/planar/stationary.hpp"
 #include "trackdyn/io/document.hpp"
+#include "trackdyn/terrain/soil.hpp"
 
 namespace trackdyn::dynamics {
 
@@ -73,6 +74,7 @@ struct OutputOptions {
 struct Scenario {
   std::string name, description, model = "planar";
   std::string vehicle_file, terrain_file;  // relative to the scenario file; empty when given inline
+  std::string soil_file;                   // optional (soft ground: contact soft_soil); empty: inline or none
   double duration_s = 10.0;
   InitialConditions initial;
   Slope slope;
@@ -95,6 +97,10 @@ struct Scenario {
     v.field("terrain", terrain_file,
             {.doc = "terrain YAML file, relative to this file, or the terrain's fields inline (a mapping)",
              .required = true, .or_mapping = true});
+    v.field("soil", soil_file,
+            {.doc = "soil YAML file (Bekker/Wong/Janosi values, as the ride model's), relative to this file, or its fields "
+                    "inline; needed by contact: soft_soil (overrides: soil.<field>)",
+             .or_mapping = true});
     v.field("duration_s", duration_s, {.unit = "s", .doc = "simulated time", .min = 0.0, .max = 1e6, .min_open = true, .plausible_max = 3600.0});
     v.group("initial", initial, "initial conditions");
     v.group("slope", slope, "inclined ground plane");
@@ -118,6 +124,7 @@ struct PreparedRun {
   std::string scenario_file;  // the scenario's label in messages: its path, or e.g. "<dict>"
   Vehicle vehicle;
   Terrain terrain;
+  std::optional<soft::Soil> soil;  // the scenario's soil, if it names one
   PlanarVehicle model;
   std::unique_ptr<driveline::DriveModel> drive;
   SimulationOptions options;

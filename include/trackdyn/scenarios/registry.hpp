@@ -5,6 +5,7 @@
 // all read these lists. Recipe: docs/architecture.md.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -14,18 +15,28 @@
 #include "trackdyn/core/schema.hpp"
 #include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/io/document.hpp"
+#include "trackdyn/core/terrain.hpp"
 #include "trackdyn/solver/simulator.hpp"
+#include "trackdyn/terrain/soil.hpp"
 
 namespace trackdyn::analysis {
 
 // ---- contact models (of the planar vehicle's tracks) ----
+// The ground a contact model is built for: the terrain (friction, rolling resistance, gravity) and,
+// where the scenario names one, the soil.
+struct ContactGround {
+  Terrain terrain = default_hard_ground();
+  std::optional<soft::Soil> soil;
+};
 struct ContactEntry {
   std::string_view name, doc;
   std::function<std::unique_ptr<schema::ParamBlock>()> make_params;
-  // Builds one track's contact model from the shared geometry, the vehicle and its own parameters.
+  // Builds one track's contact model from the shared geometry, the vehicle, the ground and its own parameters.
   std::function<std::shared_ptr<const contact::ContactModel>(const contact::TrackModuleParams& geometry,
-                                                             const Vehicle& vehicle, const schema::ParamBlock& params)>
+                                                             const Vehicle& vehicle, const ContactGround& ground,
+                                                             const schema::ParamBlock& params)>
       build;
+  bool needs_soil = false;  // the scenario must name a soil (`soil:`)
 };
 const std::vector<ContactEntry>& contact_models();
 std::span<const schema::PolyOption> contact_options();

@@ -25,6 +25,7 @@ struct Soil {
   double shear_deformation_modulus_m = std::nan("");
   double unloading_k0_N_per_m3 = 0.0;
   double unloading_Au_N_per_m4 = std::nan("");
+  double bulk_density_kg_per_m3 = 1600.0;
 
   template <class V>
   void visit(V& v) {
@@ -43,6 +44,10 @@ struct Soil {
             {.unit = "N/m^3", .doc = "unloading/reloading slope k_u = k_0 + A_u z_max: k_0", .min = 0.0});
     v.field("unloading_Au_N_per_m4", unloading_Au_N_per_m4,
             {.unit = "N/m^4", .doc = "unloading/reloading slope k_u = k_0 + A_u z_max: A_u", .min = 0.0, .required = true});
+    v.field("bulk_density_kg_per_m3", bulk_density_kg_per_m3,
+            {.unit = "kg/m^3", .doc = "bulk density of the soil (its weight enters the bulldozing resistance of the soft_soil "
+                                      "contact); ASSUMED default 1600 kg/m^3",
+             .min = 0.0, .max = 2e4, .plausible_min = 50.0, .plausible_max = 2600.0});
   }
   void check(const schema::Context& ctx) const;
 };
@@ -62,6 +67,7 @@ struct SoilLaw {
   double n = 1;
   double k0 = 0, Au = 0;
   double c = 0, tan_phi = 0, K = 1;
+  double unit_weight = 0;  // rho g (N/m^3)
   std::shared_ptr<const std::vector<double>> table;  // k_eq z^n at u_i = i / kTableSize (empty: pow)
 
   double virgin_exact(double z) const { return z > 0.0 ? k_eq * std::pow(z, n) : 0.0; }
@@ -89,10 +95,33 @@ struct SoilLaw {
   }
   // Sinkage on virgin soil under pressure p (>= 0).
   double virgin_sinkage(double p) const { return p > 0.0 ? std::pow(p / k_eq, 1.0 / n) : 0.0; }
+  // Sinkage under pressure p where the ground was pressed before to z_max (Wong's repetitive loading):
+  // on the reloading line below p_max = virgin(z_max), on the virgin curve beyond it. The inverse of
+  // pressure(z, z_max) for p > 0.
+  double sinkage(double p, double z_max) const {
+    if (!(p > 0.0)) return 0.0;
+    if (!(z_max > 0.0)) return virgin_sinkage(p);
+    const double p_max = virgin_exact(z_max);
+    if (p >= p_max) return virgin_sinkage(p);
+    return z_max - (p_max - p) / unloading_slope(z_max);
+  }
+  // Work per unit area of pressing virgin soil from the surface to sinkage z: int_0^z p dz (J/m^2).
+  double compaction_energy(double z) const { return z > 0.0 ? k_eq * std::pow(z, n + 1.0) / (n + 1.0) : 0.0; }
   // Janosi-Hanamoto shear stress at normal pressure p and shear displacement j (>= 0).
   double shear_stress(double p, double j) const { return (c + p * tan_phi) * (1.0 - std::exp(-j / K)); }
 };
 
-SoilLaw make_soil_law(const Soil& soil, double plate_width_m);
+SoilLaw make_soil_law(const Soil& soil, double plate_width_m, double gravity_mps2 = 9.81);
+
+// Rankine's passive earth-pressure coefficient K_p = tan^2(45 deg + phi/2) (phi in rad).
+inline double passive_earth_pressure_coefficient(double phi_rad) {
+  const double t = std::tan(0.25 * 3.14159265358979323846 + 0.5 * phi_rad);
+  return t * t;
+}
+// Passive resistance per unit length of a vertical wall pushed into the soil to depth z (N/m):
+// 0.5 gamma z^2 K_p + 2 c z sqrt(K_p) (Rankine / Bekker's bulldozing resistance of a vertical blade).
+inline double bulldozing_resistance_per_m(const SoilLaw& law, double K_p, double z) {
+  return z > 0.0 ? 0.5 * law.unit_weight * z * z * K_p + 2.0 * law.c * z * std::sqrt(K_p) : 0.0;
+}
 
 }  // namespace trackdyn::soft

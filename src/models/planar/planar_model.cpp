@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "trackdyn/core/error.hpp"
+#include "trackdyn/terrain/rut_grid.hpp"
 
 namespace trackdyn::dynamics {
 
@@ -68,8 +69,16 @@ struct PlanarData final : sim::ModelData {
   // Set by derivatives() when an evaluation found a track without load (possibly at a trial state):
   // only a hint that monitor() should look at the accepted state, never a result.
   bool lift_hint = false;
+  // Terrain memory (contact models that read it: soft_soil), changed only in after_step().
+  std::unique_ptr<soft::RutGrid> ruts;
+  double last_step_t = kNaN;
+  std::string immobilised;      // set by after_step: a track's rut deeper than the ground clearance
+  double no_headway_since = -1.0;  // tracks spinning without headway since (s), -1: not
 };
+const soft::RutGrid* ruts_of(const sim::ModelData& d) { return static_cast<const PlanarData&>(d).ruts.get(); }
 }  // namespace
+
+const soft::RutGrid* PlanarModel::terrain_memory(const sim::ModelData& data) { return ruts_of(data); }
 
 PlanarModel::PlanarModel(PlanarVehicle vehicle, std::shared_ptr<const driveline::DriveModel> drive, HullState initial,
                          StabilityOptions stability)
@@ -150,6 +159,10 @@ PlanarModel::PlanarModel(PlanarVehicle vehicle, std::shared_ptr<const driveline:
   outputs_.push_back({"drive_energy_J", "J", "kinetic energy of the driveline's inertias"});
   outputs_.push_back({"hull_energy_J", "J", "kinetic energy of the hull (translation + yaw)"});
   if (contact_left_.size > 0) outputs_.push_back({"contact_energy_J", "J", "elastic energy stored in both contacts"});
+  const auto& diag = m_.contact->diagnostic_variables();
+  diagnostics_ = diag.size();
+  for (const char* side : {"left", "right"})
+    for (const auto& v : diag) outputs_.push_back({std::string(side) + "_" + v.name, v.unit, std::string(side) + " track: " + v.doc});
   for (const auto& v : dv) outputs_.push_back(v);
 }
 
@@ -159,6 +172,8 @@ std::unique_ptr<sim::ModelData> PlanarModel::make_data() const {
   d->wl.resize(wheels_);
   d->wr.resize(wheels_);
   d->dx.resize(states_.size());
+  if (m_.contact->uses_terrain_memory())
+    d->ruts = std::make_unique<soft::RutGrid>(m_.contact->terrain_grid_spacing_m(), m_.contact->terrain_grid_max_tiles());
   return d;
 }
 
@@ -196,10 +211,12 @@ void PlanarModel::initial_state(sim::ModelData&, std::span<double> x, int& mode)
 }
 
 HullEvaluation PlanarModel::evaluate(double t, std::span<const double> x, int mode, std::span<const double> inputs,
-                                     std::span<double> dxdt, contact::WheelForce* wl, contact::WheelForce* wr) const {
+                                     std::span<double> dxdt, contact::WheelForce* wl, contact::WheelForce* wr,
+                                     const soft::RutGrid* ruts) const {
   const HullState h = hull_state(x);
   const driveline::StateRef ds(drive_state(x), mode, inputs);
   ContactStates cs;
+  cs.ruts = ruts;
   cs.left = x.subspan(contact_left_.offset, contact_left_.size);
   cs.right = x.subspan(contact_right_.offset, contact_right_.size);
   if (!dxdt.empty()) {
@@ -211,7 +228,7 @@ HullEvaluation PlanarModel::evaluate(double t, std::span<const double> x, int mo
 
 void PlanarModel::derivatives(double t, std::span<const double> x, int mode, sim::ModelData& data,
                               std::span<double> dy) const {
-  const HullEvaluation e = evaluate(t, x, mode, data.inputs, dy, nullptr, nullptr);
+  const HullEvaluation e = evaluate(t, x, mode, data.inputs, dy, nullptr, nullptr, ruts_of(data));
   auto& d = static_cast<PlanarData&>(data);
   d.last.store(t, x, mode, data.inputs, drive_forces(e));
   if (e.track_unloaded || e.load_centre_outside || !e.load_transfer_converged) d.lift_hint = true;
@@ -241,21 +258,21 @@ void PlanarModel::event_functions(double t, std::span<const double> x, int mode,
   auto& d = static_cast<PlanarData&>(data);
   const driveline::SidePair forces = d.last.matches(t, x, mode, data.inputs)
                                          ? d.last.forces
-                                         : drive_forces(evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr));
+                                         : drive_forces(evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr, ruts_of(data)));
   drive_->event_functions(t, driveline::StateRef(drive_state(x), mode, data.inputs), forces, g);
 }
 
 sim::ModeChange PlanarModel::handle_event(std::size_t k, double t, std::span<double> x, int& mode,
                                           sim::ModelData& data) const {
   auto& d = static_cast<PlanarData&>(data);
-  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr);
+  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr, ruts_of(data));
   const auto ch = drive_->handle_event(k, t, x.subspan(drive_slice_.offset, drive_slice_.size), mode, drive_forces(e));
   return {ch.changed, ch.from, ch.to, std::string(ch.what)};
 }
 
 sim::ModeChange PlanarModel::resolve_mode(double t, std::span<double> x, int& mode, sim::ModelData& data) const {
   auto& d = static_cast<PlanarData&>(data);
-  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr);
+  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr, ruts_of(data));
   const auto ch = drive_->resolve_mode(t, x.subspan(drive_slice_.offset, drive_slice_.size), mode, drive_forces(e));
   return {ch.changed, ch.from, ch.to, std::string(ch.what)};
 }
@@ -264,7 +281,7 @@ void PlanarModel::outputs(double t, std::span<const double> x, int mode, sim::Mo
                           std::span<double> y) const {
   auto& d = static_cast<PlanarData&>(data);
   const HullState h = hull_state(x);
-  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, d.wl.data(), d.wr.data());
+  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, d.wl.data(), d.wr.data(), ruts_of(data));
   const auto dr = drive_->outputs(t, driveline::StateRef(drive_state(x), mode, data.inputs), drive_forces(e));
   put_state_outputs(x, d, y);
   std::size_t k = kStateOutputs;
@@ -305,6 +322,16 @@ void PlanarModel::outputs(double t, std::span<const double> x, int mode, sim::Mo
                                     {e.load_left_N, e.load_centre_x_m, 0.0}) +
         m_.contact->stored_energy_J(x.subspan(contact_right_.offset, contact_right_.size),
                                     {e.load_right_N, e.load_centre_right_x_m, 0.0}));
+  if (diagnostics_ > 0) {
+    auto k2 = track_kinematics(m_, h, dr.belt_speed_mps);
+    k2[0].ruts = k2[1].ruts = ruts_of(data);
+    m_.contact->diagnostics(k2[0], {e.load_left_N, e.load_centre_x_m, e.left.longitudinal_N},
+                            x.subspan(contact_left_.offset, contact_left_.size), y.subspan(k, diagnostics_));
+    k += diagnostics_;
+    m_.contact->diagnostics(k2[1], {e.load_right_N, e.load_centre_right_x_m, e.right.longitudinal_N},
+                            x.subspan(contact_right_.offset, contact_right_.size), y.subspan(k, diagnostics_));
+    k += diagnostics_;
+  }
   // the drive's states: written by put_state_outputs
 }
 
@@ -363,7 +390,7 @@ std::string PlanarModel::tip_over(double t, std::span<const double> x, int mode,
   }
   if (!d.lift_hint) return {};  // no evaluation since the last check found a track unloaded or a centre outside
   d.lift_hint = false;
-  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr);
+  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr, ruts_of(data));
   // A lift-off is reported when the loads agree with it: the passes converged, or the final
   // accelerations call for (within 2 % of the weight, as passes alternating at the lift-off do) no
   // load on that track as well. Otherwise the load transfer jumped to one track without a consistent
@@ -400,9 +427,62 @@ std::string PlanarModel::tip_over(double t, std::span<const double> x, int mode,
   return {};
 }
 
+void PlanarModel::after_step(double t, std::span<const double> x, int mode, sim::ModelData& data) const {
+  auto& d = static_cast<PlanarData&>(data);
+  if (!d.ruts) return;
+  const double dt = std::isfinite(d.last_step_t) ? std::max(t - d.last_step_t, 0.0) : 0.0;
+  d.last_step_t = t;
+  const HullState h = hull_state(x);
+  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr, d.ruts.get());
+  auto k = track_kinematics(m_, h, drive_->belt_speeds(t, driveline::StateRef(drive_state(x), mode, data.inputs)));
+  k[0].ruts = k[1].ruts = d.ruts.get();
+  const contact::TrackLoad loads[2] = {{e.load_left_N, e.load_centre_x_m, e.left.longitudinal_N},
+                                       {e.load_right_N, e.load_centre_right_x_m, e.right.longitudinal_N}};
+  const std::span<const double> xs[2] = {x.subspan(contact_left_.offset, contact_left_.size),
+                                         x.subspan(contact_right_.offset, contact_right_.size)};
+  // The verdict first (the sinkage on the memory the step saw), then the ground both tracks left.
+  for (int s = 0; s < 2 && d.immobilised.empty(); ++s)
+    if (std::string why = m_.contact->immobilised(k[s], loads[s], xs[s]); !why.empty())
+      d.immobilised = fmt::format("{} track at t = {:.3f} s: {}", s == 0 ? "left" : "right", t, why);
+  for (int s = 0; s < 2; ++s) m_.contact->press(k[s], loads[s], xs[s], dt, *d.ruts);
+}
+
+std::string PlanarModel::no_headway(double t, std::span<const double> x, int mode, sim::ModelData& data) const {
+  // Both tracks run at speed (> 0.5 m/s) while neither contact centre moves over the ground at more
+  // than 2 % of its belt speed, for 2 s: slip of (nearly) 100 %, the vehicle digs itself in.
+  constexpr double kMinBelt = 0.5, kSlipShare = 0.02, kFor = 2.0;
+  auto& d = static_cast<PlanarData&>(data);
+  const auto belts = drive_->belt_speeds(t, driveline::StateRef(drive_state(x), mode, data.inputs));
+  const auto k = track_kinematics(m_, hull_state(x), belts);
+  const bool spinning = std::abs(belts.left) > kMinBelt && std::abs(belts.right) > kMinBelt &&
+                        std::abs(k[0].vx_mps) < kSlipShare * std::abs(belts.left) &&
+                        std::abs(k[1].vx_mps) < kSlipShare * std::abs(belts.right);
+  if (!spinning) {
+    d.no_headway_since = -1.0;
+    return {};
+  }
+  if (d.no_headway_since < 0.0) d.no_headway_since = t;
+  if (t - d.no_headway_since < kFor) return {};
+  return fmt::format("the tracks run at {:.2f} / {:.2f} m/s (left / right) but have made no headway since t = {:.3f} s "
+                     "(contact centres at {:.3f} / {:.3f} m/s, slip about 100 %): the vehicle is immobilised (bogged "
+                     "down); the run ends there",
+                     belts.left, belts.right, d.no_headway_since, k[0].vx_mps, k[1].vx_mps);
+}
+
 void PlanarModel::monitor(double t, std::span<const double> x, int mode, sim::ModelData& data, sim::Verdict& v) const {
   if (v.indicator.empty()) v.indicator = "max_side_slip_deg";
   if (v.terminal) return;  // the run ended there: nothing after it is judged
+  if (auto& d = static_cast<PlanarData&>(data); d.ruts) {  // soft ground: bogged down
+    std::string why = d.immobilised.empty() ? no_headway(t, x, mode, data)
+                                            : "immobilised: the " + d.immobilised + "; the run ends there";
+    if (!why.empty()) {
+      if (!v.unstable) v.since_s = t;
+      v.unstable = true;
+      v.terminal = true;
+      v.reason = std::move(why);
+      return;
+    }
+  }
   if (std::string tip = tip_over(t, x, mode, data); !tip.empty()) {
     if (!v.unstable) v.since_s = t;
     v.unstable = true;

@@ -61,8 +61,19 @@ std::array<contact::TrackKinematics, 2> track_kinematics(const PlanarVehicle& m,
                                                          driveline::SidePair belt) {
   const TrackPlacement tp = track_placement(m);
   const double r = s.yaw_rate_radps;
-  return {contact::TrackKinematics{s.u_mps - r * tp.y_left_m, s.v_mps + r * tp.x_m, r, belt.left},
-          contact::TrackKinematics{s.u_mps - r * tp.y_right_m, s.v_mps + r * tp.x_m, r, belt.right}};
+  std::array<contact::TrackKinematics, 2> k{
+      contact::TrackKinematics{s.u_mps - r * tp.y_left_m, s.v_mps + r * tp.x_m, r, belt.left},
+      contact::TrackKinematics{s.u_mps - r * tp.y_right_m, s.v_mps + r * tp.x_m, r, belt.right}};
+  if (m.contact && m.contact->uses_terrain_memory()) {  // where the contact centres are on the ground
+    const double c = std::cos(s.heading_rad), sn = std::sin(s.heading_rad);
+    const double y[2] = {tp.y_left_m, tp.y_right_m};
+    for (int i = 0; i < 2; ++i) {
+      k[i].ground_x_m = s.x_m + c * tp.x_m - sn * y[i];
+      k[i].ground_y_m = s.y_m + sn * tp.x_m + c * y[i];
+      k[i].heading_rad = s.heading_rad;
+    }
+  }
+  return k;
 }
 
 namespace {
@@ -108,8 +119,8 @@ std::array<double, 2> hull_forces(const PlanarVehicle& m, const TrackPlacement& 
                                   HullEvaluation& e) {
   e.rolling_resistance_left_N = rf.left * e.load_left_N;
   e.rolling_resistance_right_N = rf.right * e.load_right_N;
-  const double fl = e.left.longitudinal_N + e.rolling_resistance_left_N;
-  const double fr = e.right.longitudinal_N + e.rolling_resistance_right_N;
+  const double fl = e.left.longitudinal_N + e.left.motion_resistance_N + e.rolling_resistance_left_N;
+  const double fr = e.right.longitudinal_N + e.right.motion_resistance_N + e.rolling_resistance_right_N;
   const double Fy = e.left.lateral_N + e.right.lateral_N;
   const double Mz = e.left.moment_Nm + e.right.moment_Nm + tp.x_m * Fy - (tp.y_left_m * fl + tp.y_right_m * fr);
   e.yaw_acceleration_radps2 = Mz / m.yaw_inertia_kgm2;
@@ -351,7 +362,8 @@ HullEvaluation evaluate_hull(const PlanarVehicle& m, const HullState& s, driveli
   }
   const double N = m.mass_kg * g_normal;
 
-  const auto kinematics = track_kinematics(m, s, belt);
+  auto kinematics = track_kinematics(m, s, belt);
+  kinematics[0].ruts = kinematics[1].ruts = cs.ruts;
   const contact::TrackKinematics &kl = kinematics[0], &kr = kinematics[1];
 
   if (m.load_transfer == LoadTransfer::Suspension) return evaluate_suspended(m, s, tp, kl, kr, gx, gy, N, cs, wheels_left, wheels_right);

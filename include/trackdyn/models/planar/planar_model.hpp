@@ -70,6 +70,10 @@ class PlanarModel final : public sim::Model {
   void selected_outputs(double t, std::span<const double> x, int mode, sim::ModelData& data,
                         std::span<const std::size_t> columns, std::span<double> y) const override;
   void monitor(double t, std::span<const double> x, int mode, sim::ModelData& data, sim::Verdict& v) const override;
+  // Contact models with terrain memory (soft_soil): presses the ground both tracks left during the step.
+  void after_step(double t, std::span<const double> x, int mode, sim::ModelData& data) const override;
+  // The terrain memory of a run (nullptr for contact models without one).
+  static const soft::RutGrid* terrain_memory(const sim::ModelData& data);
   std::string_view mode_name(int mode) const override { return drive_->mode_name(mode); }
   std::string describe_state(std::span<const double> x, int mode) const override;
 
@@ -89,7 +93,10 @@ class PlanarModel final : public sim::Model {
 
  private:
   HullEvaluation evaluate(double t, std::span<const double> x, int mode, std::span<const double> inputs,
-                          std::span<double> dxdt, contact::WheelForce* wl, contact::WheelForce* wr) const;
+                          std::span<double> dxdt, contact::WheelForce* wl, contact::WheelForce* wr,
+                          const soft::RutGrid* ruts = nullptr) const;
+  // "" or why the vehicle is immobilised (soft ground): tracks spinning without headway for 2 s.
+  std::string no_headway(double t, std::span<const double> x, int mode, sim::ModelData& data) const;
   // Why the vehicle tips over at the accepted state (x at t), "" if it does not (see monitor()).
   std::string tip_over(double t, std::span<const double> x, int mode, sim::ModelData& data) const;
   // Writes the state-only columns: the first kStateOutputs and the drive's states (the last columns).
@@ -102,6 +109,7 @@ class PlanarModel final : public sim::Model {
   Slice suspension_, contact_left_, contact_right_, drive_slice_;
   VariableList states_, outputs_, inputs_;
   std::size_t wheels_ = 0;
+  std::size_t diagnostics_ = 0;  // contact diagnostics per track (outputs left_/right_<name>)
 };
 
 }  // namespace trackdyn::dynamics

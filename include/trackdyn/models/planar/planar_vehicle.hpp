@@ -103,6 +103,7 @@ struct HullEvaluation {
 struct ContactStates {
   std::span<const double> left, right;
   std::span<double> dleft, dright;
+  const soft::RutGrid* ruts = nullptr;  // terrain memory for contact models that read it (soft_soil)
 };
 
 // Hull equations for belt speeds (left, right). `wheels_left/right` (size n, optional) get per-wheel
@@ -127,7 +128,8 @@ struct TrackPlacement {
   double x_m, y_left_m, y_right_m;
 };
 TrackPlacement track_placement(const PlanarVehicle& m);
-// Kinematics of the left and right tracks' contacts (in track axes) for hull state s and belt speeds.
+// Kinematics of the left and right tracks' contacts (in track axes) for hull state s and belt speeds,
+// with each contact centre's place and heading on the ground.
 std::array<contact::TrackKinematics, 2> track_kinematics(const PlanarVehicle& m, const HullState& s,
                                                          driveline::SidePair belt_speeds_mps);
 
