@@ -4,7 +4,7 @@ include(GoogleTest)
 file(GLOB TRACKDYN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # The CLI's library too: its option parsing, output naming and temp-file registry have unit tests.
 add_executable(trackdyn_tests ${TRACKDYN_TEST_SOURCES})
-target_link_libraries(trackdyn_tests PRIVATE trackdyn trackdyn_cli_lib GTest::gtest_main trackdyn_warnings fmt::fmt)
+target_link_libraries(trackdyn_tests PRIVATE trackdyn trackdyn_cli_lib trackdyn_c GTest::gtest_main trackdyn_warnings fmt::fmt)
 target_compile_definitions(trackdyn_tests PRIVATE
   TRACKDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   TRACKDYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -15,6 +15,8 @@ find_program(BASH bash REQUIRED)
 add_test(NAME cli.contract COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 # shear_cells diagnostics: run --cell-maps, study classic-divergence.
 add_test(NAME cli.shear_cells COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_shear_cells_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
+# soft_soil contact: soil columns, immobilised (exit 3), bad soil input (exit 2), bundled soft-soil scenarios.
+add_test(NAME cli.soft_soil COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_soft_soil_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 # Hostile inputs (issue 7): each ends in exit 0, 2 or 3 with a message naming file and field, in < 10 s.
 add_test(NAME cli.hardening COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_hardening_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 

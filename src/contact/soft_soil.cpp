@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -165,9 +166,10 @@ SoftSoilContact::SoilState SoftSoilContact::soil_from(const TrackKinematics& k, 
   const double* bull = run_memory + ny_ * nr;
   const double* rut = bull + 4 * nr;
   std::array<double, kMaxRoadWheels> pw, zw;  // NOLINT: written for q < nw before any read
+  const double layer = params_.layer_depth_m > 0.0 ? params_.layer_depth_m : std::numeric_limits<double>::infinity();
   for (std::size_t q = 0; q < nw; ++q) {
     pw[q] = shear_.wheel_pressure_Pa(q, std::max(N[q], 0.0));
-    zw[q] = law_.virgin_sinkage(pw[q]);
+    zw[q] = std::min(law_.virgin_sinkage(pw[q]), layer);  // a soft layer over firm ground stops at its depth
   }
   const double wt = law_.unit_weight * K_p_, wc = 2.0 * law_.c * sqrt_K_p_;
   auto q_b = [&](double z) { return z * (0.5 * wt * z + wc); };  // bulldozing resistance per metre
@@ -191,7 +193,7 @@ SoftSoilContact::SoilState SoftSoilContact::soil_from(const TrackKinematics& k, 
       if (p >= p_run) {
         const double z = zw[static_cast<std::size_t>(wq)];
         if (z > z_run) {
-          const double e = z * p * inv_n1;
+          const double e = z * (z < layer ? p : law_.virgin(z)) * inv_n1;
           dE += e - e_run;
           z_run = z;
           e_run = e;
@@ -199,8 +201,11 @@ SoftSoilContact::SoilState SoftSoilContact::soil_from(const TrackKinematics& k, 
         }
         return z;
       }
+      // On the reloading line, but never shallower than virgin soil under the same pressure: Wong's
+      // slope k_u = k_0 + A_u z_max, measured on deep ruts, would let a shallow rut spring back above it.
       const double z = z_run - (p_run - p) / law_.unloading_slope(z_run);
-      return z > 0.0 ? z : 0.0;
+      const double zv = zw[static_cast<std::size_t>(wq)];
+      return z > zv ? z : zv;
     };
     for (std::size_t q = 0; q < nr; ++q) {
       const std::size_t r = forward ? nr - 1 - q : q;

@@ -38,6 +38,7 @@ struct SoftSoilParams {
   double grid_spacing_m = 0.05;
   int max_grid_tiles = 4096;
   double resistance_speed_mps = 0.05;
+  double layer_depth_m = 0.0;  // 0: deep soil
   bool compaction_resistance = true;
   bool bulldozing = true;
 
@@ -59,6 +60,10 @@ struct SoftSoilParams {
             {.unit = "m/s", .doc = "speed over which the compaction and bulldozing resistances build up against the motion "
                                    "(their direction is regularised below it)",
              .min = 0.0, .max = 10.0, .min_open = true, .plausible_min = 0.001, .plausible_max = 0.5});
+    v.field("layer_depth_m", layer_depth_m,
+            {.unit = "m", .doc = "depth of the soft layer over firm ground (a snow cover, a sand layer): the sinkage stops "
+                                 "there; 0: deep soil (Bekker's law at any depth)",
+             .min = 0.0, .max = 100.0, .plausible_max = 5.0, .zero_is_unset = true});
     v.field("compaction_resistance", compaction_resistance,
             {.doc = "the compaction (motion) resistance of the rut acts on the hull"});
     v.field("bulldozing", bulldozing, {.doc = "the lateral bulldozing resistance of a skidding track acts on the hull"});

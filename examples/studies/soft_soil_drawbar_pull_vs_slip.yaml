@@ -1,0 +1,12 @@
+# Drawbar pull against slip per soil: the M113 climbs slopes of 0 to 25 deg with its belts at 3 m/s.
+# In the steady climb the drawbar pull of both tracks balances m g sin(slope) (plus the compaction
+# resistance, which the drawbar pull already has subtracted); the table's final slip and drawbar pull per
+# track trace the curve. A slope the soil cannot carry ends `immobilised` (no headway). docs/soft_soil.md.
+name: "M113 drawbar pull vs slip on LETE sand, sandy loam and snow"
+scenario: ../scenarios/soft_m113_sandy_loam_drawbar_slope.yaml
+sampling: grid
+parameters:
+  - path: soil
+    values: [../soils/lete_sand.yaml, ../soils/sandy_loam.yaml, ../soils/snow_us.yaml]
+  - path: slope.angle_deg
+    values: [0, 5, 10, 15, 20, 25]
