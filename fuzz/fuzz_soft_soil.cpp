@@ -74,7 +74,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     soft::RutGrid ruts(p.grid_spacing_m, 64);
     std::vector<double> x(c.state_size()), dx(x.size());
     for (double& v : x) v = std::tanh(number(in, -1.0, 1.0));  // utilisations inside the unit interval
-    const double G = number(in, 0.0, 1e6);
+    const double G = std::abs(number(in, 0.0, 1e6));  // the hull never gives a negative load
     const double tan_phi = std::tan(setup.soil.friction_angle_deg * std::numbers::pi / 180.0);
     const double strength = setup.soil.cohesion_Pa * g.contact_length_m * layout.shoe_width_m + tan_phi * std::abs(G);
     for (int step = 0; step < 3; ++step) {

@@ -12,6 +12,7 @@ namespace {
 constexpr double kMaxIndex = 1e10;
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+static_assert(RutGrid::kTile == 32, "rut_depth's shifts assume tiles of 32 nodes");
 }  // namespace
 
 RutGrid::RutGrid(double spacing_m, std::size_t max_tiles) : h_(spacing_m), inv_h_(1.0 / spacing_m), max_tiles_(max_tiles) {
@@ -54,6 +55,20 @@ double RutGrid::rut_depth(double X, double Y) const {
   if (!(std::abs(fu) < kMaxIndex) || !(std::abs(fv) < kMaxIndex)) return 0.0;
   const auto i = static_cast<std::int64_t>(fu), j = static_cast<std::int64_t>(fv);
   const double a = u - fu, b = v - fv;
+  const std::int64_t li = i & (kTile - 1), lj = j & (kTile - 1);
+  if (li < kTile - 1 && lj < kTile - 1) {  // all four nodes in one tile: one tile look-up
+    const std::int64_t k = key(i >> 5, j >> 5);
+    if (k != cache_key_) {
+      const auto it = tiles_.find(k);
+      cache_key_ = k;
+      cache_tile_ = it == tiles_.end() ? nullptr : it->second.get();
+    }
+    if (!cache_tile_) return 0.0;
+    const Node* n = cache_tile_->nodes + li * kTile + lj;
+    const double z00 = static_cast<double>(n[0].rut_m), z01 = static_cast<double>(n[1].rut_m);
+    const double z10 = static_cast<double>(n[kTile].rut_m), z11 = static_cast<double>(n[kTile + 1].rut_m);
+    return (1.0 - a) * ((1.0 - b) * z00 + b * z01) + a * ((1.0 - b) * z10 + b * z11);
+  }
   auto z = [&](std::int64_t p, std::int64_t q) {
     const Node* n = find_node(p, q);
     return n ? static_cast<double>(n->rut_m) : 0.0;
