@@ -455,24 +455,25 @@ void PlanarModel::after_step(double t, std::span<const double> x, int mode, sim:
 }
 
 std::string PlanarModel::no_headway(double t, std::span<const double> x, int mode, sim::ModelData& data) const {
-  // Both tracks run at speed (> 0.5 m/s) while neither contact centre moves over the ground at more
-  // than 2 % of its belt speed, for 2 s: slip of (nearly) 100 %, the vehicle digs itself in.
+  // Both tracks run at speed (> 0.5 m/s) while neither contact centre moves over the ground in its
+  // belt's direction at more than 2 % of its belt speed (standing, or sliding back down a slope the
+  // soil cannot carry it up), for 2 s: slip of 100 % or more, the vehicle digs itself in.
   constexpr double kMinBelt = 0.5, kSlipShare = 0.02, kFor = 2.0;
   auto& d = static_cast<PlanarData&>(data);
   const auto belts = drive_->belt_speeds(t, driveline::StateRef(drive_state(x), mode, data.inputs));
   const auto k = track_kinematics(m_, hull_state(x), belts);
   const bool spinning = std::abs(belts.left) > kMinBelt && std::abs(belts.right) > kMinBelt &&
-                        std::abs(k[0].vx_mps) < kSlipShare * std::abs(belts.left) &&
-                        std::abs(k[1].vx_mps) < kSlipShare * std::abs(belts.right);
+                        k[0].vx_mps * std::copysign(1.0, belts.left) < kSlipShare * std::abs(belts.left) &&
+                        k[1].vx_mps * std::copysign(1.0, belts.right) < kSlipShare * std::abs(belts.right);
   if (!spinning) {
     d.no_headway_since = -1.0;
     return {};
   }
   if (d.no_headway_since < 0.0) d.no_headway_since = t;
   if (t - d.no_headway_since < kFor) return {};
-  return fmt::format("the tracks run at {:.2f} / {:.2f} m/s (left / right) but have made no headway since t = {:.3f} s "
-                     "(contact centres at {:.3f} / {:.3f} m/s, slip about 100 %): the vehicle is immobilised (bogged "
-                     "down); the run ends there",
+  return fmt::format("immobilised: the tracks run at {:.2f} / {:.2f} m/s (left / right) but have made no headway "
+                     "since t = {:.3f} s (contact centres at {:.3f} / {:.3f} m/s over the ground, slip of 100 % or "
+                     "more): the vehicle is bogged down or slides back; the run ends there",
                      belts.left, belts.right, d.no_headway_since, k[0].vx_mps, k[1].vx_mps);
 }
 
