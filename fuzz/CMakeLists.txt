@@ -16,6 +16,7 @@ trackdyn_fuzz_target(fuzz_yaml_scenario fuzz_yaml.cpp)
 target_compile_definitions(fuzz_yaml_scenario PRIVATE TRACKDYN_FUZZ_KIND=2)
 trackdyn_fuzz_target(fuzz_track_module fuzz_track_module.cpp)
 trackdyn_fuzz_target(fuzz_steady fuzz_steady.cpp)
+trackdyn_fuzz_target(fuzz_soft_soil fuzz_soft_soil.cpp)
 # The dictionary generator is an ordinary program (no fuzzer main).
 add_executable(fuzz_gen_dict gen_dict.cpp)
 target_link_libraries(fuzz_gen_dict PRIVATE trackdyn)

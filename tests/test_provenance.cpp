@@ -59,7 +59,7 @@ TEST(Provenance, EchoOfEveryBundledScenarioPreparesToTheSameInputs) {
         << f;
     for (auto* j : {&ja, &jb}) {
       auto& sc = (*j)["scenario"];
-      for (const char* k : {"vehicle", "terrain", "name"}) sc.erase(k);
+      for (const char* k : {"vehicle", "terrain", "soil", "name"}) sc.erase(k);
       if (sc.contains("ground"))
         for (const char* k : {"soil", "road_csv"}) sc["ground"].erase(k);
     }
