@@ -429,31 +429,41 @@ double ShearCellsContact::stiffness_rate(const TrackKinematics& k) const {
   return worst;
 }
 
-std::shared_ptr<const ContactModel> make_shear_cells_contact(const TrackModuleParams& geometry, const Vehicle& vehicle,
-                                                             const ShearCellsParams& params) {
+ShearCellsLayout cell_layout(const Vehicle& vehicle, std::string_view model) {
   const Track& t = vehicle.track;
   if (!t.running_gear)
     throw ConfigError({}, "vehicle.track.running_gear",
-                      "the shear_cells contact model needs the track's running_gear group (sprocket, shoe_pitch_m, "
-                      "pretension_N)");
+                      fmt::format("the {} contact model needs the track's running_gear group (sprocket, shoe_pitch_m, "
+                                  "pretension_N)",
+                                  model));
   ShearCellsLayout layout;
   layout.shoe_pitch_m = t.running_gear->shoe_pitch_m;
   layout.shoe_width_m = t.shoe_width_m;
   layout.pretension_N = t.running_gear->pretension_N;
   layout.sprocket = t.running_gear->sprocket;
+  return layout;
+}
+
+ConfigError scenario_field_error(const ConfigError& e, std::string_view group) {
+  const std::string& f = e.field();
+  std::string mapped = fmt::format("contact.{}.{}", group, f);
+  if (f == "shoe_pitch_m" || f == "pretension_N" || f == "sprocket")
+    mapped = "vehicle.track.running_gear." + f;
+  else if (f == "shoe_width_m")
+    mapped = "vehicle.track.shoe_width_m";
+  else if (f.starts_with("wheel_x_m") || f.find("_rad") != std::string::npos || f == "contact_length_m" ||
+           f.starts_with("mu_") || f == "drive_wheel_radius_m" || f == "regularisation_speed_mps" || f.starts_with("soil."))
+    mapped = f;  // geometry (named by the caller that built it) and the scenario's soil
+  return ConfigError(e.file(), mapped, e.problem());
+}
+
+std::shared_ptr<const ContactModel> make_shear_cells_contact(const TrackModuleParams& geometry, const Vehicle& vehicle,
+                                                             const ShearCellsParams& params) {
+  const ShearCellsLayout layout = cell_layout(vehicle, "shear_cells");
   try {
     return std::make_shared<const ShearCellsContact>(geometry, layout, params);
   } catch (const ConfigError& e) {
-    const std::string& f = e.field();
-    std::string mapped = "contact.shear_cells." + f;
-    if (f == "shoe_pitch_m" || f == "pretension_N" || f == "sprocket")
-      mapped = "vehicle.track.running_gear." + f;
-    else if (f == "shoe_width_m")
-      mapped = "vehicle.track.shoe_width_m";
-    else if (f.starts_with("wheel_x_m") || f.find("_rad") != std::string::npos || f == "contact_length_m" ||
-             f.starts_with("mu_") || f == "drive_wheel_radius_m" || f == "regularisation_speed_mps")
-      mapped = f;  // geometry: named by the caller that built it
-    throw ConfigError(e.file(), mapped, e.problem());
+    throw scenario_field_error(e, "shear_cells");
   }
 }
 

@@ -395,19 +395,10 @@ std::string SoftSoilContact::immobilised(const TrackKinematics& k, const TrackLo
 std::shared_ptr<const ContactModel> make_soft_soil_contact(const TrackModuleParams& geometry, const Vehicle& vehicle,
                                                            const soft::Soil& soil, double gravity_mps2,
                                                            const SoftSoilParams& params) {
-  const Track& t = vehicle.track;
-  if (!t.running_gear)
-    throw ConfigError({}, "vehicle.track.running_gear",
-                      "the soft_soil contact model needs the track's running_gear group (sprocket, shoe_pitch_m, "
-                      "pretension_N)");
-  if (!(t.shoe_width_m > 0.0))
+  if (!(vehicle.track.shoe_width_m > 0.0))
     throw ConfigError({}, "vehicle.track.shoe_width_m",
                       "the soft_soil contact model needs the shoe width (the soil's plate width b), > 0 m");
-  ShearCellsLayout layout;
-  layout.shoe_pitch_m = t.running_gear->shoe_pitch_m;
-  layout.shoe_width_m = t.shoe_width_m;
-  layout.pretension_N = t.running_gear->pretension_N;
-  layout.sprocket = t.running_gear->sprocket;
+  const ShearCellsLayout layout = cell_layout(vehicle, "soft_soil");
   SoftSoilSetup setup;
   setup.soil = soil;
   setup.ground_clearance_m = vehicle.ground_clearance_m.value_or(std::nan(""));
@@ -416,18 +407,7 @@ std::shared_ptr<const ContactModel> make_soft_soil_contact(const TrackModulePara
   try {
     return std::make_shared<const SoftSoilContact>(geometry, layout, std::move(setup), params);
   } catch (const ConfigError& e) {
-    const std::string& f = e.field();
-    std::string mapped = "contact.soft_soil." + f;
-    if (f == "shoe_pitch_m" || f == "pretension_N" || f == "sprocket")
-      mapped = "vehicle.track.running_gear." + f;
-    else if (f == "shoe_width_m")
-      mapped = "vehicle.track.shoe_width_m";
-    else if (f.starts_with("soil."))
-      mapped = f;
-    else if (f.starts_with("wheel_x_m") || f.find("_rad") != std::string::npos || f == "contact_length_m" ||
-             f.starts_with("mu_") || f == "drive_wheel_radius_m" || f == "regularisation_speed_mps")
-      mapped = f;
-    throw ConfigError(e.file(), mapped, e.problem());
+    throw scenario_field_error(e, "soft_soil");
   }
 }
 

@@ -25,6 +25,7 @@
 
 #include "trackdyn/contact/contact_model.hpp"
 #include "trackdyn/contact/track_module.hpp"
+#include "trackdyn/core/error.hpp"
 #include "trackdyn/core/schema.hpp"
 #include "trackdyn/core/vehicle.hpp"
 
@@ -202,6 +203,13 @@ LoadStatus ShearCellsContact::solve_wheel_loads(const TrackLoad& load, std::span
   }
   return status;
 }
+
+// The running-gear layout of `vehicle` for the cell models (shear_cells, soft_soil); ConfigError naming
+// vehicle.track.running_gear when the vehicle has none (`model` names the contact model in the message).
+ShearCellsLayout cell_layout(const Vehicle& vehicle, std::string_view model);
+// A cell model's ConfigError with its field named as a scenario names it: vehicle.track.running_gear.*,
+// vehicle.track.shoe_width_m, the geometry's and the soil's fields as they are, the rest contact.<group>.*.
+ConfigError scenario_field_error(const ConfigError& e, std::string_view group);
 
 // The contact factory of the registry: geometry shared with the hull, the vehicle's running gear and
 // shoe width, and this model's parameters. ConfigError names vehicle.track.* / shear_cells.* fields.
