@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,6 +34,16 @@ void logger(fmi2ComponentEnvironment, fmi2String, fmi2Status status, fmi2String 
   std::vsnprintf(buf, sizeof buf, message, ap);
   va_end(ap);
   g_log.push_back(std::string(category) + " [" + std::to_string(static_cast<int>(status)) + "] " + buf);
+}
+
+// The value of attribute `name` of the first element at or after `from` that has it (std::regex is avoided:
+// GCC 12 warns inside it under the sanitizers).
+std::string attribute(const std::string& xml, std::size_t from, const std::string& name) {
+  const std::string key = " " + name + "=\"";
+  const std::size_t a = xml.find(key, from);
+  if (a == std::string::npos) return {};
+  const std::size_t b = a + key.size();
+  return xml.substr(b, xml.find('"', b) - b);
 }
 
 // An unpacked FMU: its folder, model description (GUID, value references by name) and functions.
@@ -69,22 +78,18 @@ struct Fmu {
     std::stringstream ss;
     ss << f.rdbuf();
     const std::string xml = ss.str();
-    std::smatch m;
-    EXPECT_TRUE(std::regex_search(xml, m, std::regex("guid=\"([^\"]+)\"")));
-    guid = m[1];
-    const std::regex var("<ScalarVariable name=\"([^\"]+)\" valueReference=\"([0-9]+)\" causality=\"(input|output)\"");
-    bool first = true;
-    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), var); it != std::sregex_iterator(); ++it) {
-      const auto r = static_cast<fmi2ValueReference>(std::stoul((*it)[2]));
-      vr[(*it)[1]] = r;
-      if ((*it)[3] == "output") {
-        if (first) first_output = r, first = false;
-        outputs.push_back((*it)[1]);
+    guid = attribute(xml, 0, "guid");
+    for (std::size_t at = xml.find("<ScalarVariable "); at != std::string::npos; at = xml.find("<ScalarVariable ", at + 1)) {
+      const std::string name = attribute(xml, at, "name");
+      const auto r = static_cast<fmi2ValueReference>(std::stoul(attribute(xml, at, "valueReference")));
+      vr[name] = r;
+      if (attribute(xml, at, "causality") == "output") {
+        if (outputs.empty()) first_output = r;
+        outputs.push_back(name);
+      } else {
+        start[name] = std::stod(attribute(xml, xml.find("<Real", at), "start"));
       }
     }
-    const std::regex input("<ScalarVariable name=\"([^\"]+)\"[^>]*causality=\"input\"[^>]*>\\s*<Real[^>]* start=\"([^\"]+)\"");
-    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), input); it != std::sregex_iterator(); ++it)
-      start[(*it)[1]] = std::stod((*it)[2]);
     resources = "file://" + (dir / "resources").string();
     lib = dlopen((dir / "binaries" / "linux64" / (id + ".so")).c_str(), RTLD_NOW | RTLD_LOCAL);
     EXPECT_NE(lib, nullptr) << dlerror();
