@@ -114,8 +114,11 @@ class CsvStream {
     // The table comes in whole chunks (io::OutputCsv): each is one write(2), not split by stdio's buffer.
     std::setvbuf(f_, nullptr, _IONBF, 0);
   }
-  ~CsvStream() {
-    if (f_) close();
+  ~CsvStream() {  // not closed: the run ended by an exception (bad input found late): nothing is left
+    if (!f_) return;
+    std::fclose(f_);
+    std::remove(tmp_.c_str());
+    unregister_temp_file(tmp_);
   }
   CsvStream(const CsvStream&) = delete;
   CsvStream& operator=(const CsvStream&) = delete;
@@ -181,6 +184,9 @@ std::vector<std::size_t> chosen_columns(const std::vector<std::string>& names, c
   const auto& outs = model.output_variables();
   for (const auto& name : names) {
     if (name == "t_s") continue;
+    if (name.empty() || name.front() == '-')  // an empty list (--columns ,) takes the next option as its value
+      throw UsageError(fmt::format("option --columns: expected output names separated by commas, got {}",
+                                   name.empty() ? "an empty name" : "the option '" + name + "' (an empty list?)"));
     const auto k = find_variable(outs, name);
     if (!k)
       throw UsageError(fmt::format("option --columns: {} has no output column '{}' (`trackdyn columns {}` lists them)",
@@ -243,7 +249,7 @@ int run_scenario(const RunOptions& o) {
     return kImpossible;
   }
   try {
-    sim::check_budget(prep.options());
+    sim::check_budget(prep.options(), prep.model.get());
   } catch (const ConfigError& e) {
     throw e.with_file(o.scenario);
   }

@@ -17,6 +17,8 @@ add_test(NAME cli.contract COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.
 add_test(NAME cli.shear_cells COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_shear_cells_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 # Hostile inputs (issue 7): each ends in exit 0, 2 or 3 with a message naming file and field, in < 10 s.
 add_test(NAME cli.hardening COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_hardening_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
+# Reproducers of the hostile-input campaign (issue 19): each answers within 5 s naming the parameter.
+add_test(NAME cli.hostile COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_hostile_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 
 # `trackdyn sweep`: outputs, per-case status, bad study files, threads; with MPI, two ranks = one process.
 add_test(NAME cli.sweep COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})

@@ -111,13 +111,19 @@ RunOutcome run_prepared(const PreparedScenario& prep, const sim::SampleObserver&
           infinite = fmt::format("output {} became infinite at t = {:.6g} s", outputs[k].name, s.t);
           break;
         }
+    if (!infinite.empty()) return;  // nothing infinite reaches a table: the rows end before it
     stats.add(s.t, s.y);
     if (also) also(s);
   };
   const bool observe = also || !prep.summary.empty();
   RunOutcome out;
-  out.result = sim::simulate(model, prep.options(), observe ? sim::SampleObserver(on_sample) : sim::SampleObserver(),
-                             progress, nullptr, snapshots, read);
+  try {
+    out.result = sim::simulate(model, prep.options(), observe ? sim::SampleObserver(on_sample) : sim::SampleObserver(),
+                               progress, nullptr, snapshots, read);
+  } catch (const ConfigError& e) {  // found at the start (e.g. an initial state that overflows): the scenario's
+    if (e.file().empty()) throw e.with_file(prep.file);
+    throw;
+  }
   if (!infinite.empty() && out.result.status != sim::Status::IntegratorFailed) {
     out.result.status = sim::Status::IntegratorFailed;
     out.result.message = infinite + " (inputs whose derived quantities overflow?)";

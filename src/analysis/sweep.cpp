@@ -273,7 +273,7 @@ CaseResult run_case(const SweepPlan& plan, std::size_t i) {
   PreparedScenario prep;
   try {
     prep = prepare_scenario(*plan.model, plan.scenario_file, overrides, {.record_inputs = false});
-    sim::check_budget(prep.options());
+    sim::check_budget(prep.options(), prep.model.get());
   } catch (const ConfigError& e) {
     r.status = CaseStatus::BadInput;
     r.message = e.what();

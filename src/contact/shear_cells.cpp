@@ -68,7 +68,14 @@ ShearCellsContact::ShearCellsContact(TrackModuleParams geometry, ShearCellsLayou
     throw ConfigError({}, "sprocket", "expected front or rear");
 
   // Grid: whole shoes over the contact length (the shoe length is fitted to it).
-  shoes_ = static_cast<std::size_t>(std::max(1.0, std::round(L / pitch)));
+  // The count is checked as a double first: a pitch of 1e-300 m gives 1e300 shoes (no integer holds it).
+  const double shoes = std::max(1.0, std::round(L / pitch));
+  if (!(shoes <= static_cast<double>(kMaxCells)))
+    throw ConfigError({}, "shoe_pitch_m",
+                      fmt::format("a contact length of {:g} m in shoes of {:g} m gives {:.3g} shoes per track, more than "
+                                  "the {} cells a track may have",
+                                  L, pitch, shoes, kMaxCells));
+  shoes_ = static_cast<std::size_t>(shoes);
   nx_ = shoes_ * static_cast<std::size_t>(params_.cells_along);
   ny_ = static_cast<std::size_t>(params_.cells_across);
   if (nx_ * ny_ > kMaxCells)

@@ -53,6 +53,8 @@ void Vehicle::check(const schema::Context& ctx) const {
   if (std::abs(cog.x_m) >= 0.5 * track.contact_length_m)
     ctx.fail("cog.x_m", fmt::format("expected the CoG within the contact length (|x| < {:g} m), got {:g}",
                                     0.5 * track.contact_length_m, cog.x_m));
+  if (cog.y_m == 0.0 && !(0.5 * track.gauge_m > 0.0))  // a central CoG is between any two tracks
+    ctx.fail("track.gauge_m", fmt::format("expected a gauge whose half is a length > 0 m, got {:g} m", track.gauge_m));
   if (std::abs(cog.y_m) >= 0.5 * track.gauge_m)
     ctx.fail("cog.y_m",
              fmt::format("expected the CoG between the tracks (|y| < {:g} m), got {:g}", 0.5 * track.gauge_m, cog.y_m));

@@ -1,6 +1,7 @@
 #include "trackdyn/scenarios/files.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -20,8 +21,21 @@ RideVehicle load_ride_vehicle(const std::string& path, const std::vector<std::st
 }
 
 RoadProfile read_road_csv(const std::string& path) {
+  // A regular file of bounded size (not a folder, not /dev/zero read without end).
+  constexpr std::uintmax_t kMaxBytes = 256u << 20;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw io::UnreadableFile(path, {}, "no such file");
+  if (fs::is_directory(st)) throw io::UnreadableFile(path, {}, "is a directory, expected a CSV file");
+  if (!fs::is_regular_file(st)) throw io::UnreadableFile(path, {}, "is not a regular file, expected a CSV file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw io::UnreadableFile(path, {}, "cannot read its size (" + ec.message() + ")");
+  if (size > kMaxBytes)
+    throw io::UnreadableFile(path, {},
+                             fmt::format("{} bytes is above the size limit of {} bytes for a road profile", size, kMaxBytes));
   std::ifstream in(path);
-  if (!in) throw ConfigError(path, {}, "cannot open the road profile file");
+  if (!in) throw io::UnreadableFile(path, {}, "cannot open the road profile file (permission denied?)");
   std::vector<double> x, z;
   std::string line;
   int lineno = 0;

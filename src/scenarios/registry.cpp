@@ -128,6 +128,12 @@ const ModelEntry& scenario_model(const io::Document& scenario, const std::vector
   if (model == "planar") {
     const auto reader = io::YamlReader::open(scenario);
     model = reader.scalar("model", "planar");
+    // No model named, and the ride's groups instead of the planar model's terrain: say what is missing
+    // (not "terrain: missing required field").
+    if (!reader.has_key("model") && !reader.has_key("terrain") && reader.has_key("ground"))
+      throw ConfigError(scenario.label, "model",
+                        "missing: this scenario has 'ground' but no 'terrain', as a ride scenario has: add 'model: "
+                        "ride' (a planar scenario needs 'terrain')");
   }
   try {
     return model_entry(model);

@@ -37,15 +37,19 @@ PreparedRide prepare_ride(const io::Document& doc, const std::vector<std::string
   const auto& sc = out.scenario;
   auto rel = [&](const std::string& f) { return doc.resolve(f); };
   RideSetup setup;
-  if (!sc.vehicle_file.empty()) setup.vehicle = load_ride_vehicle(rel(sc.vehicle_file), veh);
+  if (!sc.vehicle_file.empty())
+    setup.vehicle = io::referenced(scenario_file, "vehicle", [&] { return load_ride_vehicle(rel(sc.vehicle_file), veh); });
   else if (auto in = reader.inline_mapping("vehicle")) setup.vehicle = io::load_yaml<RideVehicle>(*in, veh);
   else throw ConfigError(scenario_file, "vehicle", "expected a file name or the vehicle's fields (a mapping)");
-  if (sc.ground.type == GroundType::Soft) setup.soil = load_soil(rel(sc.ground.soil_file), soil);
+  if (sc.ground.type == GroundType::Soft)
+    setup.soil = io::referenced(scenario_file, "ground.soil", [&] { return load_soil(rel(sc.ground.soil_file), soil); });
   else setup.soil = elastic_ground(sc.ground.rigid_stiffness_N_per_m3, sc.ground.rigid_friction_coefficient);
   switch (sc.ground.road) {
     case RoadType::Flat: setup.road = RoadProfile::flat(); break;
     case RoadType::Iso8608: setup.road = RoadProfile::random(sc.ground.iso8608); break;
-    case RoadType::Csv: setup.road = read_road_csv(rel(sc.ground.road_csv_file)); break;
+    case RoadType::Csv:
+      setup.road = io::referenced(scenario_file, "ground.road_csv", [&] { return read_road_csv(rel(sc.ground.road_csv_file)); });
+      break;
   }
   setup.drive = sc.drive;
   setup.duration_s = sc.duration_s;

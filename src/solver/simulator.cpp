@@ -28,6 +28,11 @@ const char* to_string(Status s) {
 }
 
 namespace {
+// Beyond these no vehicle part moves (the land speed record is 341 m/s; turbine rotors turn at about
+// 1e4 rad/s): states in m/s or rad/s past them are reported as physically impossible.
+constexpr double kMaxSpeed = 1e3;          // m/s
+constexpr double kMaxAngularSpeed = 1e5;   // rad/s
+
 bool finite(const State& y) {
   return std::all_of(y.begin(), y.end(), [](double v) { return std::isfinite(v); });
 }
@@ -110,6 +115,7 @@ struct Simulator::Impl {
   Stats stats;
   std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
   double dt_hint = 1e-4;
+  std::vector<std::pair<std::size_t, double>> speed_limits;  // (state index, largest physical |value|)
 
   Impl(const Model& m, const IntegratorOptions& o, std::unique_ptr<ModelData> d)
       : model(m), opt(o), data(d ? std::move(d) : m.make_data()) {
@@ -126,6 +132,11 @@ struct Simulator::Impl {
     y_out.assign(m.output_variables().size(), 0.0);
     g_prev.assign(m.event_count(), 0.0);
     g_new = g_tmp = g_prev;
+    const auto& sv = m.state_variables();
+    for (std::size_t i = 0; i < sv.size(); ++i) {
+      if (sv[i].unit == "m/s") speed_limits.emplace_back(i, kMaxSpeed);
+      if (sv[i].unit == "rad/s") speed_limits.emplace_back(i, kMaxAngularSpeed);
+    }
   }
 
   void events_at(double tt, const State& xx, std::vector<double>& g) {
@@ -149,8 +160,27 @@ struct Simulator::Impl {
     if (ch.changed) record(tt, std::move(ch.what));
   }
 
-  void emit(double tt, const State& xx) {
+  // The model's verdict, and one no model may contradict: a speed beyond any vehicle's (a state in m/s
+  // beyond kMaxSpeed, or in rad/s beyond kMaxAngularSpeed) is physically impossible, so the run ends
+  // there with that reason (before: "completed" with belts at 1.9e301 m/s).
+  void judge(double tt, const State& xx) {
     model.monitor(tt, xx, mode, *data, verdict);
+    if (verdict.terminal) return;
+    for (const auto& [i, limit] : speed_limits) {
+      if (std::abs(xx[i]) <= limit) continue;
+      const auto& v = model.state_variables()[i];
+      verdict.unstable = true;
+      verdict.terminal = true;
+      if (verdict.since_s < 0.0) verdict.since_s = tt;
+      verdict.reason = fmt::format("physically impossible: {} reached {:.3g} {} at t = {:.6g} s, beyond any vehicle "
+                                   "(|value| <= {:g} {}); an input far outside its plausible range (a unit slip?)",
+                                   v.name, xx[i], v.unit, tt, limit, v.unit);
+      return;
+    }
+  }
+
+  void emit(double tt, const State& xx) {
+    judge(tt, xx);
     if (!observer) return;
     if (columns.empty()) {
       model.outputs(tt, xx, mode, *data, y_out);
@@ -231,7 +261,7 @@ struct Simulator::Impl {
     if (!step_end_pending) return;
     step_end_pending = false;
     model.after_step(t_int, x_int, mode, *data);
-    model.monitor(t_int, x_int, mode, *data, verdict);
+    judge(t_int, x_int);
   }
 
   void apply_event(int k, double tt) {
@@ -457,7 +487,7 @@ struct Simulator::Impl {
         } else {
           model.after_step(t, x, mode, *data);
         }
-        model.monitor(t, x, mode, *data, verdict);
+        judge(t, x);
         if (verdict.terminal) return true;
       }
       report_progress(t);
@@ -491,7 +521,11 @@ void Simulator::initialize(double t0, std::span<const double> x0, int mode) {
   if (!std::isfinite(t0)) throw ConfigError({}, "t0", "expected a finite start time");
   s.t = t0;
   s.x.assign(x0.begin(), x0.end());
-  if (!finite(s.x)) throw ConfigError({}, "initial_state", "expected finite initial states");
+  if (!finite(s.x))
+    throw ConfigError({}, {},
+                      fmt::format("the initial state is not finite ({}): an input whose derived quantities overflow (a "
+                                  "value far outside its plausible range?)",
+                                  s.model.describe_state(s.x, mode)));
   s.mode = mode;
   s.failed = false;
   s.message.clear();
@@ -588,7 +622,14 @@ bool Simulator::ended() const { return impl_->verdict.terminal; }
 const std::vector<Event>& Simulator::events() const { return impl_->events; }
 const Stats& Simulator::stats() const { return impl_->stats; }
 
-void check_budget(const SimulationOptions& options) {
+TimeScale fastest_time_scale(const Model& model) {
+  TimeScale best;
+  for (auto& s : model.time_scales())
+    if (s.seconds > 0.0 && (best.seconds == 0.0 || s.seconds < best.seconds)) best = std::move(s);
+  return best;
+}
+
+void check_budget(const SimulationOptions& options, const Model* model) {
   const auto& io = options.integrator;
   schema::validate(IntegratorOptions(io));
   if (io.method != IntegrationMethod::FixedRk4) return;
@@ -600,6 +641,17 @@ void check_budget(const SimulationOptions& options) {
     throw ConfigError({}, "integrator.fixed_step_s",
                       fmt::format("{:g} s steps over {:g} s are {:.3g} steps, more than integrator.max_steps = {}",
                                   io.fixed_step_s, options.duration_s, least_steps, io.max_steps));
+  // RK4 is stable for h |lambda| up to about 2.8 (2.83 on the imaginary axis, 2.79 on the real one):
+  // a step beyond it diverges whatever the physics, so it is refused with the time scale that sets it.
+  if (!model) return;
+  const TimeScale fast = fastest_time_scale(*model);
+  constexpr double kRk4Stability = 2.5;  // a margin below 2.8
+  if (fast.seconds > 0.0 && io.fixed_step_s > kRk4Stability * fast.seconds)
+    throw ConfigError({}, "integrator.fixed_step_s",
+                      fmt::format("a fixed step of {:g} s is beyond RK4's stability limit for the fastest time scale of "
+                                  "this model, {:.3g} s from {}: use steps below {:.2g} s, or integrator.method: "
+                                  "dopri5 or cvode (they choose their steps)",
+                                  io.fixed_step_s, fast.seconds, fast.origin, kRk4Stability * fast.seconds));
 }
 
 SimulationResult simulate(const Model& model, const SimulationOptions& options, const SampleObserver& on_sample,
@@ -607,7 +659,7 @@ SimulationResult simulate(const Model& model, const SimulationOptions& options, 
                           const Snapshots& snapshots, std::vector<std::size_t> output_columns) {
   if (!(options.duration_s > 0.0) || !std::isfinite(options.duration_s))
     throw ConfigError({}, "duration_s", fmt::format("expected a duration > 0 s, got {}", options.duration_s));
-  check_budget(options);
+  check_budget(options, &model);
   double previous = 0.0;
   for (double ts : snapshots.times_s) {
     if (!(ts >= previous) || !(ts <= options.duration_s))

@@ -47,6 +47,14 @@ struct Verdict {
                                // tips); the Simulator ends the run at the accepted step or event of it
 };
 
+// A time scale of the model's equations and the parameters that set it, for messages that must let a
+// user find a unit slip: {2.4e-5, "suspension_stiffness_N_per_m = 1e+11 N/m on road_wheel_mass_kg = 150 kg
+// (wheel hop)"}. `seconds` is 1 / |eigenvalue| (for an oscillation 1 / its angular frequency).
+struct TimeScale {
+  double seconds = 0.0;
+  std::string origin;
+};
+
 // Mutable per-run data besides the integrated state. Models derive their own (memory, scratch).
 class ModelData {
  public:
@@ -103,6 +111,9 @@ class Model {
   virtual std::string_view mode_name(int mode) const;
   // A one-line description of the state for failure messages ("u 3.2 m/s, r 0.4 rad/s, ...").
   virtual std::string describe_state(std::span<const double> x, int mode) const;
+  // The time scales the model knows from its parameters (any order; empty: none known). The integrator
+  // layer checks a fixed step against the fastest and names it when a run is too stiff or too costly.
+  virtual std::vector<TimeScale> time_scales() const { return {}; }
 
  protected:
   Model() = default;

@@ -61,7 +61,7 @@ struct PrescribedTorquesParams {
             {.unit = "kg m^2", .doc = "rotational inertia of one side's drive train, reduced to its drive wheel", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.01, .plausible_max = 1e4});
     v.field("drive_wheel_radius_m", drive_wheel_radius_m,
             {.unit = "m", .doc = "drive-wheel radius r, torque = F_L r (absent: the vehicle's sprocket radius)",
-             .min = 0.0, .min_open = true});
+             .min = 0.0, .max = 1e3, .min_open = true, .plausible_min = 0.05, .plausible_max = 1.5});
   }
 };
 

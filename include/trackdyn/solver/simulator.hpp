@@ -158,8 +158,12 @@ struct SimulationResult {
 };
 
 // Work decided before starting: throws ConfigError when a run could not finish within its budget
-// (fixed-step count above integrator.max_steps). simulate() calls it; front ends call it before writing.
-void check_budget(const SimulationOptions& options);
+// (fixed-step count above integrator.max_steps) or, given the model, when a fixed step lies beyond
+// RK4's stability limit for the fastest of model.time_scales() (the message names its parameters).
+// simulate() calls it; front ends call it before writing.
+void check_budget(const SimulationOptions& options, const Model* model = nullptr);
+// The fastest of model.time_scales(), or none (seconds 0) when the model knows none.
+TimeScale fastest_time_scale(const Model& model);
 
 // States at chosen instants besides the output grid (diagnostics that need the whole state, e.g.
 // cell maps): `observer` gets the state at each of `times_s` (increasing, within [0, duration_s]; its

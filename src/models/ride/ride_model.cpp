@@ -41,6 +41,12 @@ void RideVehicle::check(const schema::Context& ctx) const {
   if (!(idler_x_m > a.back() + 0.01))
     ctx.fail("idler_x_m",
              fmt::format("expected the idler ahead of the front road wheel (> {:g} m), got {:g}", a.back(), idler_x_m));
+  // The track between sprocket and idler is held shoe by shoe: bound the count before anything is sized.
+  const double shoes = (idler_x_m - sprocket_x_m) / shoe_pitch_m;
+  if (!(shoes <= 10000.0))
+    ctx.fail("shoe_pitch_m", fmt::format("a track of {:g} m from sprocket to idler in shoes of {:g} m gives {:.3g} shoes, more "
+                                         "than 10000",
+                                         idler_x_m - sprocket_x_m, shoe_pitch_m, shoes));
   if (!(hull_mass_kg() > 0.0))
     ctx.fail("road_wheel_mass_kg", fmt::format("expected the road wheels ({} x {:g} kg) lighter than half_vehicle_mass_kg",
                                                a.size(), road_wheel_mass_kg));
@@ -65,7 +71,7 @@ double RideDrive::sprocket_angle(double t) const {
   if (T <= 0.0) return w * t;
   if (t >= T) return w * (0.5 * T + (t - T));
   const double u = t / T;
-  return w * T * (u * u * u - 0.5 * u * u * u * u);
+  return w * t * u * u * (1.0 - 0.5 * u);  // w T (u^3 - u^4 / 2), without forming w T (1e308 s overflows)
 }
 
 
@@ -85,10 +91,14 @@ RideModel::RideModel(RideSetup setup) : s_(std::move(setup)) {
   const double dx = s_.sample_spacing_m;
   grid_x0_ = v.sprocket_x_m - 2.0;
   const double x1 = distance_bound(s_.duration_s) + v.idler_x_m + 2.0;
-  const auto count = static_cast<std::size_t>(std::ceil((x1 - grid_x0_) / dx)) + 2;
-  if (count > 50'000'000)
+  const double points = std::ceil((x1 - grid_x0_) / dx) + 2.0;  // a double first: no integer may overflow
+  if (!(points <= 50e6))
     throw ConfigError({}, "ground.sample_spacing_m",
-                      fmt::format("the terrain grid would need {} points: use a coarser spacing or a shorter run", count));
+                      fmt::format("the terrain grid over the {:.4g} m this run may travel (drive.max_sprocket_speed_radps "
+                                  "= {:g} rad/s for duration_s = {:g} s) would need {:.3g} points, more than 5e7: use a "
+                                  "coarser spacing or a shorter run",
+                                  x1 - grid_x0_, s_.drive.max_sprocket_speed_radps, s_.duration_s, points));
+  const auto count = static_cast<std::size_t>(points);
   road_h_ = s_.road.sample(grid_x0_, dx, count);
 
   states_ = {{"hull_z_m", "m", "CoG height above the road datum"},
@@ -549,6 +559,26 @@ std::vector<double> RideModel::breakpoints() const {
 std::string RideModel::describe_state(std::span<const double> x, int /*mode*/) const {
   return fmt::format("hull z {:.4f} m, pitch {:.3f} deg, vz {:.3f} m/s", x[kZ], x[kTheta] * 180.0 / std::numbers::pi,
                      x[kVz]);
+}
+
+// The suspension's time scales (the soil under a wheel is softer than a stiff spring, so a spring far
+// beyond its plausible rate sets the fastest one): wheel hop sqrt(m_w / k), its damping m_w / c, hull
+// heave sqrt(m_h / (n k)).
+std::vector<sim::TimeScale> RideModel::time_scales() const {
+  const auto& v = s_.vehicle;
+  const double k = v.suspension_stiffness_N_per_m, c = v.suspension_damping_Ns_per_m, mw = v.road_wheel_mass_kg;
+  std::vector<sim::TimeScale> out;
+  out.push_back({std::sqrt(mw / k), fmt::format("vehicle suspension_stiffness_N_per_m = {:g} N/m on road_wheel_mass_kg = "
+                                                "{:g} kg (wheel hop)",
+                                                k, mw)});
+  if (c > 0.0)
+    out.push_back({mw / c, fmt::format("vehicle suspension_damping_Ns_per_m = {:g} N s/m on road_wheel_mass_kg = {:g} kg",
+                                       c, mw)});
+  out.push_back({std::sqrt(m_h_ / (static_cast<double>(nw_) * k)),
+                 fmt::format("vehicle suspension_stiffness_N_per_m = {:g} N/m x {} wheels under the hull mass {:g} kg "
+                             "(heave)",
+                             k, nw_, m_h_)});
+  return out;
 }
 
 }  // namespace trackdyn::soft

@@ -266,6 +266,7 @@ const char* to_string(Status s) {
     case Status::PowerBeyondSteering: return "power_beyond_steering_limit";
     case Status::EnginePowerExceeded: return "engine_power_exceeded";
     case Status::NumericalFailure: return "numerical_failure";
+    case Status::PhysicallyImpossible: return "physically_impossible";
   }
   return "unknown";
 }
@@ -457,6 +458,17 @@ SteadyResult Model::finish(SteadyResult r) const {
     bad.speed_mps = std::isfinite(r.speed_mps) ? r.speed_mps : 0.0;
     bad.acceleration_mps2 = std::isfinite(r.acceleration_mps2) ? r.acceleration_mps2 : 0.0;
     return bad;
+  }
+  // No sprocket turns faster than a turbine rotor (about 1e4 rad/s): beyond 1e5 rad/s the inputs are
+  // wrong (a radius in mm given as m?), and the numbers are reported as impossible, not "ok".
+  constexpr double kMaxSprocketSpeed = 1e5;  // rad/s
+  const double w = std::max(std::abs(r.sprocket_speed_outer_radps), std::abs(r.sprocket_speed_inner_radps));
+  if (r.ok() && w > kMaxSprocketSpeed) {
+    r.status = Status::PhysicallyImpossible;
+    r.message = fmt::format("a sprocket would turn at {:.3g} rad/s, beyond any vehicle (<= {:g} rad/s): check "
+                            "track.sprocket_radius_m = {:g} m and the speed",
+                            w, kMaxSprocketSpeed, vehicle_.track.sprocket_radius_m);
+    return r;
   }
   const double engine_W = vehicle_.driveline.engine_power_kW * 1e3;
   if (r.ok() && engine_W > 0.0 && r.power_required_W > engine_W * (1.0 + 1e-12)) {

@@ -42,13 +42,14 @@ struct RideVehicle {
     v.field("name", name, {.doc = "display name"});
     v.field("source", source, {.doc = "provenance of the data (cite, or mark values as assumed)"});
     v.field("half_vehicle_mass_kg", half_vehicle_mass_kg,
-            {.unit = "kg", .doc = "mass of half the vehicle (one track side), road wheels included", .min = 0.0, .min_open = true});
+            {.unit = "kg", .doc = "mass of half the vehicle (one track side), road wheels included", .min = 0.0, .max = 1e8,
+             .min_open = true});
     v.field("pitch_inertia_kgm2", pitch_inertia_kgm2,
             {.unit = "kg m^2", .doc = "pitch moment of inertia of the half hull about its CoG", .min = 0.0, .min_open = true});
     v.field("road_wheel_mass_kg", road_wheel_mass_kg, {.unit = "kg", .doc = "unsprung mass per road wheel", .min = 0.0, .min_open = true});
     v.field("road_wheel_radius_m", road_wheel_radius_m, {.unit = "m", .doc = "road-wheel radius", .min = 0.0, .min_open = true});
     v.field("road_wheel_x_m", road_wheel_x_m,
-            {.unit = "m", .doc = "road-wheel axle positions from the CoG, + forward, rear to front"});
+            {.unit = "m", .doc = "road-wheel axle positions from the CoG, + forward, rear to front", .min = -1e3, .max = 1e3});
     v.field("road_wheel_axle_below_cog_m", road_wheel_axle_below_cog_m,
             {.unit = "m", .doc = "road-wheel axles below the CoG at the design position (spring preload = hull weight / wheel count)"});
     v.field("suspension_stiffness_N_per_m", suspension_stiffness_N_per_m,
@@ -58,10 +59,11 @@ struct RideVehicle {
     v.field("suspension_travel_m", suspension_travel_m,
             {.unit = "m", .doc = "jounce travel from the static position before the hull bottoms (verdict)", .min = 0.0,
              .min_open = true});
-    v.field("idler_x_m", idler_x_m, {.unit = "m", .doc = "front idler axle from the CoG, + forward"});
+    v.field("idler_x_m", idler_x_m, {.unit = "m", .doc = "front idler axle from the CoG, + forward", .min = -1e3, .max = 1e3});
     v.field("idler_axle_above_cog_m", idler_axle_above_cog_m, {.unit = "m", .doc = "front idler axle above the CoG"});
     v.field("idler_radius_m", idler_radius_m, {.unit = "m", .doc = "front idler radius", .min = 0.0, .min_open = true});
-    v.field("sprocket_x_m", sprocket_x_m, {.unit = "m", .doc = "(rear) driving sprocket axle from the CoG, + forward"});
+    v.field("sprocket_x_m", sprocket_x_m,
+            {.unit = "m", .doc = "(rear) driving sprocket axle from the CoG, + forward", .min = -1e3, .max = 1e3});
     v.field("sprocket_axle_above_cog_m", sprocket_axle_above_cog_m, {.unit = "m", .doc = "sprocket axle above the CoG"});
     v.field("sprocket_pitch_radius_m", sprocket_pitch_radius_m,
             {.unit = "m", .doc = "sprocket pitch radius (track speed = radius x sprocket speed)", .min = 0.0, .min_open = true});
@@ -91,8 +93,9 @@ struct RideDrive {
   template <class V>
   void visit(V& v) {
     v.field("max_sprocket_speed_radps", max_sprocket_speed_radps,
-            {.unit = "rad/s", .doc = "final sprocket angular speed (Li & Tang 2015: 67 rad/s ~ 60 km/h)", .min = 0.0});
-    v.field("ramp_time_s", ramp_time_s, {.unit = "s", .doc = "duration of the cubic STEP from rest", .min = 0.0});
+            {.unit = "rad/s", .doc = "final sprocket angular speed (Li & Tang 2015: 67 rad/s ~ 60 km/h)", .min = 0.0,
+             .max = 1e4});
+    v.field("ramp_time_s", ramp_time_s, {.unit = "s", .doc = "duration of the cubic STEP from rest", .min = 0.0, .max = 1e5});
     v.choice("slip_model", slip_model, {{"dynamic", SlipModel::Dynamic}, {"prescribed", SlipModel::Prescribed}},
              {.doc = "dynamic: forward motion from thrust - resistance (slip follows); prescribed: constant slip"});
     v.field("slip", slip, {.doc = "track slip i = 1 - v / (r omega) for slip_model: prescribed (Li & Tang's value is lost: "
@@ -185,6 +188,7 @@ class RideModel final : public sim::Model {
   void monitor(double t, std::span<const double> x, int mode, sim::ModelData& data, sim::Verdict& v) const override;
   std::vector<double> breakpoints() const override;
   std::string describe_state(std::span<const double> x, int mode) const override;
+  std::vector<sim::TimeScale> time_scales() const override;
 
   const RideSetup& setup() const { return s_; }
   std::size_t wheel_count() const { return nw_; }

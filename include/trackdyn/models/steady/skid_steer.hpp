@@ -80,6 +80,7 @@ enum class Status {
   PowerBeyondSteering,   // the power would accelerate past the steering limit
   EnginePowerExceeded,   // computed, but needs more power than the vehicle's driveline.engine_power_kW
   NumericalFailure,      // a derived quantity is not finite (inputs at the edge of double range)
+  PhysicallyImpossible,  // computed, but beyond any vehicle (a sprocket above 1e5 rad/s: a unit slip?)
 };
 const char* to_string(Status s);
 
@@ -107,7 +108,9 @@ struct SteadyResult {
 
   bool ok() const { return status == Status::Ok; }
   // Every number is computed and finite (ok, or ok but beyond the engine's power).
-  bool computed() const { return status == Status::Ok || status == Status::EnginePowerExceeded; }
+  bool computed() const {
+    return status == Status::Ok || status == Status::EnginePowerExceeded || status == Status::PhysicallyImpossible;
+  }
 };
 
 // Lateral acceleration above which the method is outside its stated validity (Purdy & Wormell 2004: ~0.3 g).

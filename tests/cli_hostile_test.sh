@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Reproducers of the hostile-input campaign of issue 19 (shear-cell, ride and drive inputs, CLI
+# options): each answers within 5 s, with exit 0 and a result, or exit 1, 2 or 3 naming the file and
+# the parameter; a bad input (exit 2) leaves no file, and no table holds inf or nan.
+# Usage: cli_hostile_test.sh TRACKDYN_BINARY SOURCE_DIR
+set -u
+bin="$1"; src="$(cd "$2" && pwd)"; ex="$src/examples"
+work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
+run_timeout=5  # every reproducer answers within 5 s
+. "$(dirname "$0")/cli_lib.sh"  # check, run, contains, lacks, empty_dir
+no_nonfinite() { ! grep -qiwE 'nan|inf|-inf' "$1" || { echo "  inf/nan in $1"; return 1; }; }
+# Scenario copies that live in $work but point at the bundled files.
+absolute() { sed -e "s#\.\./vehicles/#$ex/vehicles/#" -e "s#\.\./terrain/#$ex/terrain/#" -e "s#\.\./soils/#$ex/soils/#" "$1"; }
+ride="$work/ride.yaml"; absolute "$ex/scenarios/ride_grade_e_sandy_loam_60kmh.yaml" >"$ride"
+cells="$work/cells.yaml"; absolute "$ex/scenarios/shear_cells_step_steer_10mps.yaml" >"$cells"
+speed7="$work/speed7.yaml"; absolute "$ex/scenarios/speed_study_7mps.yaml" >"$speed7"
+{ printf 'vehicle: %s\nterrain: %s\nduration_s: 6\ndrive:\n' "$ex/vehicles/gerbert_olsson_1982.yaml" \
+    "$ex/terrain/gerbert_olsson_1982.yaml"; sed -n '3,$p' "$ex/drives/prescribed_torques_ramp.yaml" | sed 's/^/  /'; } >"$work/torque.yaml"
+
+# ---- crashes: counts converted from out-of-range doubles ----
+check "shear_cells pitch 1e-300 exit 2" run 2 run "$cells" --set vehicle.track.running_gear.shoe_pitch_m=1e-300 --out "$work/o1"
+check "shear_cells pitch named" contains "$err" "shoe_pitch_m': a contact length of 2.822 m in shoes of 1e-300 m gives 2.82e+300 shoes per track"
+check "shear_cells pitch writes nothing" empty_dir "$work/o1"
+check "ride sprocket speed 1e308 exit 2" run 2 run "$ride" --set drive.max_sprocket_speed_radps=1e308 --out "$work/o2"
+check "ride sprocket speed named" contains "$err" "ride.yaml (--set): field 'drive.max_sprocket_speed_radps': expected a finite number [0, 10000] rad/s"
+check "ride sprocket speed writes nothing" empty_dir "$work/o2"
+check "ride ramp 1e308 exit 2" run 2 run "$ride" --set drive.ramp_time_s=1e308 --out "$work/o3"
+check "ride ramp named" contains "$err" "field 'drive.ramp_time_s'"
+check "ride ramp does not blame the grid" lacks "$err" "sample_spacing_m"
+check "ride ramp 1e5 s is a valid run (no NaN grid)" run 0 run "$ride" --set drive.ramp_time_s=1e5 --set duration_s=0.2 -q
+check "ride sprocket far behind exit 2" run 2 run "$ride" --set vehicle.sprocket_x_m=-1e300 --out "$work/o8"
+check "ride sprocket far behind named" contains "$err" "li_tang_2015_half.yaml (--set): field 'sprocket_x_m'"
+check "ride sprocket far behind does not blame the grid" lacks "$err" "sample_spacing_m"
+# ---- internal error: terabyte allocation ----
+check "ride pitch 1.53e-12 exit 2" run 2 run "$ride" --set vehicle.shoe_pitch_m=1.53e-12 --out "$work/o4"
+check "ride pitch named" contains "$err" "field 'shoe_pitch_m': a track of 6.3 m from sprocket to idler in shoes of 1.53e-12 m gives 4.12e+12 shoes, more than 10000"
+check "ride pitch not internal" lacks "$err" "internal error"
+# ---- exit 2 leaving files, internal names ----
+check "ride mass 1e308 exit 2" run 2 run "$ride" --set vehicle.half_vehicle_mass_kg=1e308 --out "$work/o5"
+check "ride mass named" contains "$err" "field 'half_vehicle_mass_kg': expected a finite number (0, 1e+08] kg"
+check "ride mass no internal field" lacks "$err" "initial_state"
+check "ride mass writes nothing" empty_dir "$work/o5"
+r_tiny="--set drive.prescribed_torques.drive_wheel_radius_m=2.2e-308"
+check "torque drive r 2.2e-308 warns" run 0 run "$work/torque.yaml" $r_tiny --out "$work/o6"
+check "torque drive r named in the warning" contains "$err" "field 'drive.prescribed_torques.drive_wheel_radius_m': value 2.2e-308 m is outside the plausible range"
+check "torque drive r: no inf" no_nonfinite "$work/o6/timeseries.csv"
+check "torque drive r from 1.25 m/s: a status" run 1 run "$work/torque.yaml" $r_tiny --set initial.speed_mps=1.25 --out "$work/o7"
+check "torque drive r from 1.25 m/s: no inf in the CSV" no_nonfinite "$work/o7/timeseries.csv"
+check "torque drive r from 1.25 m/s: says why" contains "$out" "became infinite"
+# ---- absurd results are a status, not "completed" ----
+check "ride suspension 1e11 answers" run 2 run "$ride" --set vehicle.suspension_stiffness_N_per_m=1e11 --out "$work/o16"
+check "ride suspension 1e11 names the parameter" contains "$err" "suspension_stiffness_N_per_m = 1e+11 N/m"
+check "ride suspension 1e11 names the step" contains "$err" "integrator.fixed_step_s"
+check "ride suspension 1e11 writes nothing" empty_dir "$work/o16"
+check "ride suspension 1e11 with dopri5: a result" run 0 run "$ride" --set vehicle.suspension_stiffness_N_per_m=1e11 \
+  --set integrator.method=dopri5 --set duration_s=2
+check "steady sprocket 1e-7 m: a status" run 3 steady "$ex/vehicles/cvrt.yaml" -n 2 --speed 8 --set vehicle.track.sprocket_radius_m=1e-7
+check "steady sprocket speed impossible" contains "$out" "physically_impossible"
+# ---- messages that name the right thing ----
+check "gauge 5e-324 exit 2" run 2 run "$cells" --set vehicle.track.gauge_m=5e-324
+check "gauge 5e-324 names the gauge" contains "$err" "field 'track.gauge_m'"
+check "gauge 5e-324 not cog.y_m" lacks "$err" "cog.y_m"
+check "--columns , exit 2" run 2 run "$cells" --columns , --out "$work/o10" --set duration_s=0.1
+check "--columns , says empty" contains "$err" "option --columns: expected output names separated by commas"
+check "--columns , writes nothing" empty_dir "$work/o10"
+sed -e "s#^model: ride##" "$ride" >"$work/nomodel.yaml"
+check "ride without model: exit 2" run 2 run "$work/nomodel.yaml"
+check "ride without model: names model" contains "$err" "nomodel.yaml: field 'model': missing"
+check "ride without model: not terrain" lacks "$err" "field 'terrain'"
+sed -e "s#sandy_loam.yaml#nothere.yaml#" "$ride" >"$work/nosoil.yaml"
+check "ride missing soil exit 2" run 2 run "$work/nosoil.yaml"
+check "ride missing soil names referrer and field" contains "$err" "nosoil.yaml: field 'ground.soil': cannot read '$ex/soils/nothere.yaml': no such file"
+sed -e "s#li_tang_2015_half.yaml#nothere.yaml#" "$ride" >"$work/noveh.yaml"
+check "ride missing vehicle exit 2" run 2 run "$work/noveh.yaml"
+check "ride missing vehicle names referrer and field" contains "$err" "noveh.yaml: field 'vehicle': cannot read"
+mkdir -p "$work/adir"
+sed -e "s#road: iso8608#road: csv\n  road_csv: $work/adir#" "$ride" >"$work/csvdir.yaml"
+check "road CSV directory exit 2" run 2 run "$work/csvdir.yaml"
+check "road CSV directory says so" contains "$err" "csvdir.yaml: field 'ground.road_csv': cannot read '$work/adir': is a directory"
+# ---- unbounded reads ----
+sed -e "s#road: iso8608#road: csv\n  road_csv: /dev/zero#" "$ride" >"$work/zero.yaml"
+check "road CSV /dev/zero exit 2 at once" run 2 run "$work/zero.yaml"
+check "road CSV /dev/zero named" contains "$err" "zero.yaml: field 'ground.road_csv': cannot read '/dev/zero': is not a regular file"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
