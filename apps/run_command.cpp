@@ -312,8 +312,10 @@ int run_scenario(const RunOptions& o) {
                   {"reason", res.verdict.reason}};
   if (!res.verdict.indicator.empty()) j[res.verdict.indicator] = res.verdict.indicator_max;
   j["summary"] = summary_json(outcome.summary);
+  auto methods = nlohmann::json::array();
+  for (const auto& m : res.stats.methods) methods.push_back({{"method", m.method}, {"from_s", m.from_s}});
   j["solver"] = {{"steps", res.stats.steps}, {"rejected_steps", res.stats.rejected_steps},
-                 {"rhs_evaluations", res.stats.rhs_evaluations}, {"cpu_s", cpu}, {"rows", rows}};
+                 {"rhs_evaluations", res.stats.rhs_evaluations}, {"cpu_s", cpu}, {"rows", rows}, {"methods", methods}};
   auto columns = nlohmann::json::array();
   columns.push_back({{"name", "t_s"}, {"unit", "s"}, {"doc", "time"}});
   for (const auto& v : outputs) columns.push_back({{"name", v.name}, {"unit", v.unit}, {"doc", v.doc}});
@@ -339,7 +341,11 @@ int run_scenario(const RunOptions& o) {
     for (const auto& [k, v] : summary.items())
       if (v.is_number() && std::isfinite(v.get<double>())) fmt::print(", {} {:.4g}", k, v.get<double>());
     fmt::print("\n  status: {}{}{}\n", sim::to_string(status), message.empty() ? "" : ": ", message);
-    fmt::print("  {} steps, {} RHS evaluations, {:.2f} ms CPU\n", res.stats.steps, res.stats.rhs_evaluations, 1e3 * cpu);
+    std::string used;
+    for (const auto& m : res.stats.methods)
+      used += fmt::format("{}{} from {:.4g} s", used.empty() ? "" : ", ", m.method, m.from_s);
+    fmt::print("  {} steps, {} RHS evaluations, {:.2f} ms CPU{}{}\n", res.stats.steps, res.stats.rhs_evaluations, 1e3 * cpu,
+               used.empty() ? "" : "; ", used);
   }
   if (out && o.plot) {
     const int rc = run_plot(model.name() == "planar" ? "run" : "generic", {o.out_dir});

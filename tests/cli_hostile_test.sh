@@ -82,5 +82,26 @@ sed -e "s#road: iso8608#road: csv\n  road_csv: /dev/zero#" "$ride" >"$work/zero.
 check "road CSV /dev/zero exit 2 at once" run 2 run "$work/zero.yaml"
 check "road CSV /dev/zero named" contains "$err" "zero.yaml: field 'ground.road_csv': cannot read '/dev/zero': is not a regular file"
 
+# ---- stiff or costly valid inputs answer in seconds (integrator.method: auto, the running projection) ----
+check "carrier inertia 7e-6 answers" run 0 run "$speed7" --set drive.cletrac.carrier_inertia_kgm2=7e-6 --out "$work/o17"
+check "carrier inertia 7e-6 switched to cvode" contains "$out" "dopri5 from 0 s, cvode from"
+check "carrier inertia 7e-6: methods in the JSON" contains "$(cat "$work/o17/summary.json")" '"method": "cvode"'
+check "brake inertia 1e-9 answers" run 1 run "$speed7" --set drive.cletrac.brake_inertia_kgm2=1e-9 -q
+check "brake inertia 1e-9 named in the warning" contains "$err" "field 'drive.cletrac.brake_inertia_kgm2': value 1e-09"
+check "brake inertia 1e-9 says why" contains "$err" "too stiff"
+check "shear modulus 1e-7 m answers" run 1 run "$cells" --set contact.shear_cells.shear_modulus_m=1e-7 -q
+check "shear modulus 1e-7 m says why" contains "$err" "shear moduli"
+check "64 x 64 cells per shoe: projected" run 1 run "$cells" --set contact.shear_cells.cells_along=64 \
+  --set contact.shear_cells.cells_across=64 --set integrator.max_wall_time_s=1
+check "64 x 64 cells: the projection" contains "$out" "projected to need"
+check "64 x 64 cells: the budget option" contains "$out" "integrator.max_wall_time_s; raise it"
+check "start from rest picks cvode itself" run 0 run "$ex/scenarios/start_from_rest_then_turn.yaml"
+check "start from rest: cvode" contains "$out" "cvode from"
+for kb in 1.3:336 1.4:297 1.5:284; do  # the bundled brake turns stay on dopri5 with their step counts
+  check "brake turn kb ${kb%%:*}: dopri5 throughout" run 0 run "$ex/scenarios/brake_turn_kb${kb%%:*}.yaml"
+  check "brake turn kb ${kb%%:*}: ${kb##*:} steps" contains "$out" "  ${kb##*:} steps, "
+  check "brake turn kb ${kb%%:*}: no switch" lacks "$out" "cvode"
+done
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -16,7 +16,6 @@ drive:
     left_belt_speed_mps: {type: ramp, t0_s: 0, t1_s: 1, from: 0, to: 3}
     right_belt_speed_mps: {type: table, t_s: [0, 1, 5, 5.5], values: [0, 3, 3, 4.5]}
 integrator:
-  method: cvode
   max_step_s: 0.5
 output:
   interval_s: 0.01

@@ -51,8 +51,12 @@ class CvodeStepper final : public Stepper {
     if (!initialised_) {
       check(CVodeInit(mem_, &CvodeStepper::rhs, t, y_), "CVodeInit");
       check(CVodeSStolerances(mem_, opt_.relative_tolerance, opt_.absolute_tolerance), "CVodeSStolerances");
+      // Dense: n^2 doubles. A state this large (a fine shear-cell grid) is refused, not allocated.
+      if (static_cast<double>(n_) * static_cast<double>(n_) * 8.0 > 2e9)
+        throw std::runtime_error("a dense Jacobian of " + std::to_string(n_) + " states needs more than 2 GB");
       a_ = SUNDenseMatrix(n_, n_, ctx_);
-      ls_ = SUNLinSol_Dense(y_, a_, ctx_);
+      ls_ = a_ ? SUNLinSol_Dense(y_, a_, ctx_) : nullptr;
+      if (!a_ || !ls_) throw std::runtime_error("CVODE dense matrix allocation failed");
       check(CVodeSetLinearSolver(mem_, ls_, a_), "CVodeSetLinearSolver");
       check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
       check(CVodeSetMaxStep(mem_, opt_.max_step_s), "CVodeSetMaxStep");
@@ -60,6 +64,9 @@ class CvodeStepper final : public Stepper {
       initialised_ = true;
     } else {
       check(CVodeReInit(mem_, t, y_), "CVodeReInit");
+      // A stop time set before may lie behind t now (integrate.method auto: dopri5 stepped past it), and
+      // SUNDIALS 6.4 has no call to clear it: move it out of the way.
+      check(CVodeSetStopTime(mem_, t + 1e30), "CVodeSetStopTime");
     }
     check(CVodeSetInitStep(mem_, dt), "CVodeSetInitStep");
     t_ = t;
@@ -97,6 +104,7 @@ class CvodeStepper final : public Stepper {
   }
   const State& current_state() override { return cur_; }
   double suggested_step() const override { return next_ > 0.0 ? next_ : opt_.max_step_s; }
+  const char* method() const override { return "cvode"; }
 
  private:
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {

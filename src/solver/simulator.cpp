@@ -61,14 +61,142 @@ class DopriStepper final : public Stepper {
         rhs_(rhs) {}
   void initialize(const State& x, double t, double dt) override { d_.initialize(x, t, dt); }
   void set_stop_time(double) override {}  // dopri5 steps over it; the loop cuts the step on the dense output
-  double step() override { return d_.do_step(std::ref(rhs_)).second; }
+  double step() override {
+    const long rhs0 = *rhs_.count;
+    const double t1 = d_.do_step(std::ref(rhs_)).second;
+    rejected_ += std::max(0L, (*rhs_.count - rhs0) / 6 - 1);  // 6 evaluations per try (FSAL)
+    return t1;
+  }
   void state_at(double t, State& out) override { d_.calc_state(t, out); }
   const State& current_state() override { return d_.current_state(); }
   double suggested_step() const override { return d_.current_time_step(); }
+  long rejected_steps() const override { return rejected_; }
+  const char* method() const override { return "dopri5"; }
 
  private:
   Dopri d_;
   Rhs& rhs_;
+  long rejected_ = 0;
+};
+
+// integrator.method: auto. Dormand-Prince while its step is set by accuracy; CVODE BDF over a stretch
+// where it is set by stability (stiff), and back when that ends. Stiffness test (after Hairer & Wanner,
+// Solving ODEs II, IV.2, the test for DOPRI5): every kCheckEvery accepted steps the dominant eigenvalue
+// rho of the Jacobian is estimated by a power iteration of difference quotients, two right-hand sides
+// at the step's end in the error-weighted norm, the direction carried over from check to check. DOPRI5
+// is stable for h rho up to about 3.3 on the negative real axis: h rho > kStiff at kConfirm checks in a
+// row (and h below the largest step) means the step is held by stability, so CVODE takes over; in CVODE,
+// h rho < kNonStiff at kConfirm checks in a row means Dormand-Prince could take that step, so it takes
+// over again. The switch happens at the start of the next step, so the last step's dense output stays
+// valid; a run switches at most kMaxSwitches times (then stays on CVODE).
+class AutoStepper final : public Stepper {
+ public:
+  AutoStepper(const IntegratorOptions& o, Rhs& rhs, const Model& m, ModelData& d, std::size_t n)
+      : opt_(o), rhs_(rhs), dopri_(o, rhs), model_(m), data_(d), n_(n) {}
+  void initialize(const State& x, double t, double dt) override {  // a restart (event, breakpoint, input)
+    if (pending_) flip();
+    active()->initialize(x, t, dt);
+    active()->set_stop_time(stop_);
+    t_ = t;
+  }
+  void set_stop_time(double t_stop) override {
+    stop_ = t_stop;
+    active()->set_stop_time(t_stop);
+  }
+  double step() override {
+    if (pending_) {  // switch here: the other method starts from where the last step ended
+      const State x = active()->current_state();
+      // CVODE starts from its own first step (its error test shrinks it if need be): a collapsed dopri5
+      // step would hold it near integrator.min_step_s while its order builds up.
+      const double dt = std::clamp(stiff_ ? active()->suggested_step() : std::max(active()->suggested_step(), 1e-6),
+                                   opt_.min_step_s, opt_.max_step_s);
+      flip();
+      active()->initialize(x, t_, dt);
+      active()->set_stop_time(stop_);
+    }
+    const double t0 = t_;
+    t_ = active()->step();
+    if (++steps_ % kCheckEvery == 0 && switches_ < kMaxSwitches) judge(t_ - t0);
+    return t_;
+  }
+  void state_at(double t, State& out) override { active()->state_at(t, out); }
+  const State& current_state() override { return active()->current_state(); }
+  double suggested_step() const override { return stiff_ ? cvode_->suggested_step() : dopri_.suggested_step(); }
+  long rejected_steps() const override { return dopri_.rejected_steps() + (cvode_ ? cvode_->rejected_steps() : 0); }
+  const char* method() const override { return stiff_ ? "cvode" : "dopri5"; }
+  // dopri5's step collapsed (a stiffness too strong to wait for the test): CVODE takes the next step.
+  bool rescue() override {
+    if (stiff_ || n_ > kMaxDenseStates || switches_ >= kMaxSwitches) return false;
+    pending_ = true;
+    return true;
+  }
+
+ private:
+  static constexpr long kCheckEvery = 8;
+  static constexpr int kConfirm = 4, kMaxSwitches = 100;
+  // A step held at the stability limit is only worth a switch when it is small: below kSmall times the
+  // largest step (the bundled brake turns sit near the limit at steps of a few ms and stay on dopri5).
+  static constexpr double kStiff = 3.0, kNonStiff = 0.8, kSmall = 0.05;
+  // CVODE here is dense (an n x n Jacobian by n right-hand sides and its LU): beyond this many states
+  // (a fine shear-cell grid) it is not taken, and dopri5 goes on.
+  static constexpr std::size_t kMaxDenseStates = 1000;
+
+  Stepper* active() { return stiff_ ? cvode_.get() : static_cast<Stepper*>(&dopri_); }
+  void flip() {
+    pending_ = false;
+    stiff_ = !stiff_;
+    ++switches_;
+    if (stiff_ && !cvode_) cvode_ = detail::make_cvode_stepper(opt_, model_, data_, rhs_.mode, *rhs_.count, n_);
+  }
+
+  // Dominant eigenvalue magnitude at the current point by one power-iteration step (two extra
+  // right-hand sides), in the scaled variables z = y / (atol + rtol |y|).
+  double spectral_radius() {
+    const State& y = active()->current_state();
+    w_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) w_[i] = opt_.absolute_tolerance + opt_.relative_tolerance * std::abs(y[i]);
+    if (u_.size() != n_) u_.assign(n_, 1.0 / std::sqrt(static_cast<double>(n_)));
+    f0_.resize(n_);
+    f1_.resize(n_);
+    yp_.resize(n_);
+    rhs_(y, f0_, t_);
+    constexpr double kSigma = 1e-3;  // perturbation in tolerance units
+    for (std::size_t i = 0; i < n_; ++i) yp_[i] = y[i] + kSigma * u_[i] * w_[i];
+    rhs_(yp_, f1_, t_);
+    double norm = 0.0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double d = (f1_[i] - f0_[i]) / w_[i];
+      f1_[i] = d;
+      norm += d * d;
+    }
+    norm = std::sqrt(norm);
+    if (!(norm > 0.0) || !std::isfinite(norm)) return 0.0;
+    for (std::size_t i = 0; i < n_; ++i) u_[i] = f1_[i] / norm;  // the next direction
+    return norm / kSigma;
+  }
+
+  void judge(double h) {
+    const double hr = h * spectral_radius();
+    const bool held = stiff_ ? hr < kNonStiff : (hr > kStiff && h < kSmall * opt_.max_step_s && n_ <= kMaxDenseStates);
+    streak_ = held ? streak_ + 1 : 0;
+    if (streak_ >= kConfirm) {
+      pending_ = true;
+      streak_ = 0;
+    }
+  }
+
+  const IntegratorOptions& opt_;
+  Rhs& rhs_;
+  DopriStepper dopri_;
+  std::unique_ptr<Stepper> cvode_;
+  const Model& model_;
+  ModelData& data_;
+  std::size_t n_;
+  bool stiff_ = false, pending_ = false;
+  int streak_ = 0, switches_ = 0;
+  long steps_ = 0;
+  double t_ = 0.0, stop_ = std::numeric_limits<double>::infinity();
+  State w_, u_, f0_, f1_, yp_;
 };
 }  // namespace
 
@@ -115,6 +243,7 @@ struct Simulator::Impl {
   Stats stats;
   std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
   double dt_hint = 1e-4;
+  double t_run0 = 0.0;  // where the run started (for the projection)
   std::vector<std::pair<std::size_t, double>> speed_limits;  // (state index, largest physical |value|)
 
   Impl(const Model& m, const IntegratorOptions& o, std::unique_ptr<ModelData> d)
@@ -205,8 +334,9 @@ struct Simulator::Impl {
                                opt.max_steps, tt));
       return false;
     }
-    if ((stats.steps & 255) == 0) {
+    if ((stats.steps & 3) == 0) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (!project(tt, xx, wall)) return false;  // hopeless: said with the projection, not just "exhausted"
       if (wall > opt.max_wall_time_s) {
         fail(tt, xx, fmt::format("wall-clock budget of {:g} s exhausted at t = {:.6g} s (integrator.max_wall_time_s)",
                                  opt.max_wall_time_s, tt));
@@ -214,6 +344,36 @@ struct Simulator::Impl {
       }
     }
     return true;
+  }
+
+  // The running projection: from the pace so far (simulated time per wall-clock second, and the step the
+  // integrator is held to), a run whose remaining work exceeds its budgets by far ends at once, with the
+  // projection and the time scale that forces the step, instead of after the whole budget.
+  bool project(double tt, const State& xx, double wall) {
+    const double kJudgeAfter = std::min(2.0, 0.25 * opt.max_wall_time_s);  // s of wall time before the pace is judged
+    constexpr double kFar = 2.0;         // "by far": the projection above this many budgets
+    if (!(wall >= kJudgeAfter) || !std::isfinite(horizon) || !(tt > t_run0) || !(horizon > tt)) return true;
+    const double done = (tt - t_run0) / (horizon - t_run0);
+    const double wall_total = wall / done;
+    const double h = (tt - t_run0) / static_cast<double>(std::max(1L, stats.steps));
+    const double steps_total = static_cast<double>(stats.steps + stats.rejected_steps) / done;
+    const bool too_slow = wall_total > kFar * opt.max_wall_time_s;
+    const bool too_many = steps_total > kFar * static_cast<double>(opt.max_steps);
+    if (!too_slow && !too_many) return true;
+    const TimeScale fast = fastest_time_scale(model);
+    fail(tt, xx,
+         fmt::format("projected to need {:.3g} s of wall-clock time and {:.3g} steps for the {:g} s run ({:.2g} % done "
+                     "after {:.3g} s, steps of {:.2g} s on average), more than {} (integrator.{}; raise it to run "
+                     "anyway){}: the model is too stiff or too large for a quick answer (very small inertias, "
+                     "regularisation speeds or shear moduli, many cells?)",
+                     wall_total, steps_total, horizon - t_run0, 100.0 * done, wall, h,
+                     too_slow ? fmt::format("the budget of {:g} s", opt.max_wall_time_s)
+                              : fmt::format("the budget of {} steps", opt.max_steps),
+                     too_slow ? "max_wall_time_s" : "max_steps",
+                     fast.seconds > 0.0 ? fmt::format("; the fastest time scale the model knows is {:.3g} s, from {}",
+                                                      fast.seconds, fast.origin)
+                                        : std::string()));
+    return false;
   }
 
   // Samples on the grid strictly inside (t, t1] and below the horizon, from an interpolant.
@@ -279,6 +439,7 @@ struct Simulator::Impl {
     if (opt.method != IntegrationMethod::FixedRk4) {
       if (!stepper) {
         if (opt.method == IntegrationMethod::Dopri5) stepper = std::make_unique<DopriStepper>(opt, rhs);
+        else if (opt.method == IntegrationMethod::Auto) stepper = std::make_unique<AutoStepper>(opt, rhs, model, *data, x.size());
         else stepper = detail::make_cvode_stepper(opt, model, *data, rhs.mode, stats.rhs_evaluations, x.size());
       }
       stepper->initialize(x, t, std::clamp(dt_hint, opt.min_step_s, opt.max_step_s));
@@ -288,6 +449,7 @@ struct Simulator::Impl {
 
   const char* method_name() const {
     switch (opt.method) {
+      case IntegrationMethod::Auto: return stepper ? stepper->method() : "auto";
       case IntegrationMethod::Dopri5: return "dopri5";
       case IntegrationMethod::Cvode: return "cvode";
       case IntegrationMethod::FixedRk4: return "fixed_rk4";
@@ -338,25 +500,27 @@ struct Simulator::Impl {
       if (verdict.terminal) return end_at_step();
       const double t0 = t_int;
       double t1 = t0;
-      const long rhs0 = stats.rhs_evaluations;
+      const long rejected0 = stepper->rejected_steps();
       try {
         stepper->set_stop_time(next_breakpoint(t0));
         t1 = stepper->step();
       } catch (const ConfigError&) {
         throw;  // API misuse stays an error
       } catch (const std::exception& e) {
-        fail(t0, x_int, fmt::format("{} failed: {}", method_name(), e.what()));
+        fail(t0, x_int, fmt::format("{} failed: {}: the model is too stiff for it here (very small inertias, "
+                                    "regularisation speeds or shear moduli?)",
+                                    method_name(), e.what()));
         return false;
       }
       ++stats.steps;
-      if (opt.method == IntegrationMethod::Dopri5)
-        stats.rejected_steps += std::max(0L, (stats.rhs_evaluations - rhs0) / 6 - 1);
+      stats.rejected_steps += stepper->rejected_steps() - rejected0;
+      note_method(t0, stepper->method());
       dt_hint = stepper->suggested_step();
       if (!finite(stepper->current_state())) {
         fail(t0, x_int, fmt::format("non-finite state after t = {:.6g} s", t0));
         return false;
       }
-      if (t1 - t0 < opt.min_step_s && t1 < t_end) {
+      if (t1 - t0 < opt.min_step_s && t1 < t_end && !stepper->rescue()) {
         fail(t0, x_int, fmt::format("step size collapsed to {:.3g} s (< integrator.min_step_s = {:.3g} s): the model is "
                                     "too stiff for {} here (very small inertias or regularisation speeds?)",
                                     t1 - t0, opt.min_step_s, method_name()));
@@ -433,6 +597,7 @@ struct Simulator::Impl {
       rk.do_step(std::ref(rhs), x0, t0, tmp, ts - t0);
       return tmp;
     };
+    note_method(t, "fixed_rk4");
     while (t < t_end - 1e-15) {
       if (restart) start_here();
       t0 = t;
@@ -495,6 +660,11 @@ struct Simulator::Impl {
     return true;
   }
 
+  // The methods used and from when (auto switches between dopri5 and cvode).
+  void note_method(double from, const char* name) {
+    if (stats.methods.empty() || stats.methods.back().method != name) stats.methods.push_back({from, name});
+  }
+
   void report_progress(double tt) {
     if (progress && horizon > 0.0 && tt >= next_progress) {
       progress(std::min(1.0, tt / horizon));
@@ -533,6 +703,7 @@ void Simulator::initialize(double t0, std::span<const double> x0, int mode) {
   s.verdict = Verdict{};
   s.stats = Stats{};
   s.wall0 = std::chrono::steady_clock::now();
+  s.t_run0 = t0;
   s.resolve(t0);
   s.restart = true;
   s.pending = false;

@@ -24,6 +24,13 @@ class Stepper {
   virtual void state_at(double t, State& out) = 0;  // within the last step
   virtual const State& current_state() = 0;
   virtual double suggested_step() const = 0;
+  // Steps rejected so far by its error control (0 where not known).
+  virtual long rejected_steps() const { return 0; }
+  // The method that took the last step ("dopri5", "cvode").
+  virtual const char* method() const = 0;
+  // The last step collapsed below integrator.min_step_s: true if another method takes the next step
+  // (auto), false if the run fails.
+  virtual bool rescue() { return false; }
 };
 
 // SUNDIALS CVODE (BDF) over `model` in the frozen mode `mode` (read at every right-hand side call).

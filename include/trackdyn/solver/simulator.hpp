@@ -22,10 +22,10 @@
 
 namespace trackdyn::sim {
 
-enum class IntegrationMethod { Dopri5, Cvode, FixedRk4 };
+enum class IntegrationMethod { Auto, Dopri5, Cvode, FixedRk4 };
 
 struct IntegratorOptions {
-  IntegrationMethod method = IntegrationMethod::Dopri5;
+  IntegrationMethod method = IntegrationMethod::Auto;
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-8;
   double max_step_s = 0.05;
@@ -33,7 +33,7 @@ struct IntegratorOptions {
   // Guards: a run that would exceed them ends as an integrator failure with time, state and cause.
   double min_step_s = 1e-12;     // dopri5: a step collapsing below this is a failure
   int max_steps = 20000000;     // accepted + rejected steps over the whole run
-  double max_wall_time_s = 600;  // wall-clock budget of one run
+  double max_wall_time_s = 20;   // wall-clock budget of one run (also judged ahead: see max_wall_time_s's doc)
   // simulate(): end the run at the first output instant at or after the model's monitor judged it
   // unstable (a spin-out map needs the verdict, not the spinning vehicle).
   bool stop_when_unstable = false;
@@ -41,9 +41,14 @@ struct IntegratorOptions {
   template <class V>
   void visit(V& v) {
     v.choice("method", method,
-             {{"dopri5", IntegrationMethod::Dopri5}, {"cvode", IntegrationMethod::Cvode}, {"fixed_rk4", IntegrationMethod::FixedRk4}},
-             {.doc = "dopri5: adaptive Dormand-Prince 5(4) with dense output; cvode: SUNDIALS CVODE BDF (implicit, for "
-                     "stiff runs: low sliding speeds, small regularisation speeds); fixed_rk4: classical RK4, fixed step"});
+             {{"auto", IntegrationMethod::Auto},
+              {"dopri5", IntegrationMethod::Dopri5},
+              {"cvode", IntegrationMethod::Cvode},
+              {"fixed_rk4", IntegrationMethod::FixedRk4}},
+             {.doc = "auto: dopri5, switching to cvode over stretches where its step is held by stability (stiff) and "
+                     "back; dopri5: adaptive Dormand-Prince 5(4) with dense output; cvode: SUNDIALS CVODE BDF (implicit, "
+                     "for stiff runs: low sliding speeds, small regularisation speeds); fixed_rk4: classical RK4, fixed "
+                     "step"});
     v.field("relative_tolerance", relative_tolerance, {.doc = "relative error per step (dopri5, cvode)", .min = 1e-14, .max = 0.1});
     v.field("absolute_tolerance", absolute_tolerance, {.doc = "absolute error per step, state units (dopri5, cvode)", .min = 1e-16, .max = 1.0});
     v.field("max_step_s", max_step_s, {.unit = "s", .doc = "largest step dopri5 or cvode may take", .min = 1e-6, .max = 10.0});
@@ -52,8 +57,10 @@ struct IntegratorOptions {
                                        .min = 1e-15, .max = 1e-3});
     v.field("max_steps", max_steps, {.doc = "most integrator steps (accepted + rejected) of one run", .min = 1.0, .max = 1e9});
     v.field("max_wall_time_s", max_wall_time_s,
-            {.unit = "s", .doc = "wall-clock budget of one run; beyond it the run fails", .min = 0.0, .max = 86400.0,
-             .min_open = true});
+            {.unit = "s",
+             .doc = "wall-clock budget of one run; beyond it the run fails, and after 2 s (or a quarter of this) a run "
+                    "whose pace projects more than twice this (or twice max_steps) ends at once with the projection",
+             .min = 0.0, .max = 86400.0, .min_open = true});
     v.field("stop_when_unstable", stop_when_unstable,
             {.doc = "end the run at the first output instant after the model's monitor judged it unstable (e.g. a "
                     "spin-out; status unstable, t_end_s that instant) instead of running to duration_s; dopri5 and "
@@ -77,8 +84,15 @@ struct Event {
   int mode = 0;
 };
 
+// A stretch of a run integrated by one method, from `from_s` to the next stretch (or the end).
+struct MethodSpan {
+  double from_s = 0.0;
+  std::string method;  // dopri5, cvode, fixed_rk4
+};
+
 struct Stats {
   long steps = 0, rejected_steps = 0, rhs_evaluations = 0;
+  std::vector<MethodSpan> methods;  // in order; auto switches between dopri5 and cvode
 };
 
 // One output instant: time, mode, state and the declared outputs (model.output_variables() order).
