@@ -20,6 +20,9 @@ add_test(NAME cli.hardening COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_hard
 # Reproducers of the hostile-input campaign (issue 19): each answers within 5 s naming the parameter.
 add_test(NAME cli.hostile COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_hostile_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 
+# `trackdyn fmu`: the archive's contents and model description, bad input.
+add_test(NAME cli.fmu COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_fmu_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
+
 # `trackdyn sweep`: outputs, per-case status, bad study files, threads; with MPI, two ranks = one process.
 add_test(NAME cli.sweep COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_test.sh $<TARGET_FILE:trackdyn_cli> ${PROJECT_SOURCE_DIR})
 if(TRACKDYN_HAVE_MPI AND MPIEXEC_EXECUTABLE)
