@@ -1,0 +1,23 @@
+# M113 on a 0.25 m cover of U.S. snow over firm ground (soft_soil contact) with the sprocket speeds of the hard-ground steady turn
+# (m113_steady_turn.yaml): 1.872 rad/s inner (left), 12.875 rad/s outer, ramped up from rest in 2 s.
+# Compare with the hard ground: --set contact.model=shear_cells (docs/soft_soil.md).
+name: "M113 steady turn on 0.25 m of snow (sprocket speeds 1.872 / 12.875 rad/s)"
+vehicle: ../vehicles/m113.yaml
+terrain: ../terrain/m113_hard_ground.yaml
+soil: ../soils/snow_us.yaml
+contact:
+  model: soft_soil
+  soft_soil:
+    cells_along: 1
+    cells_across: 2
+    layer_depth_m: 0.25   # the snow cover: on deep snow of this kind the M113 sinks past its belly (immobilised)
+duration_s: 20
+load_transfer: quasi_static
+drive:
+  type: prescribed_speeds
+  prescribed_speeds:
+    left_belt_speed_mps: {type: ramp, t0_s: 0, t1_s: 2, from: 0, to: 0.466128}
+    right_belt_speed_mps: {type: ramp, t0_s: 0, t1_s: 2, from: 0, to: 3.205875}
+    drive_wheel_radius_m: 0.249
+output:
+  interval_s: 0.05
