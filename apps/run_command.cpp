@@ -114,8 +114,11 @@ class CsvStream {
     // The table comes in whole chunks (io::OutputCsv): each is one write(2), not split by stdio's buffer.
     std::setvbuf(f_, nullptr, _IONBF, 0);
   }
-  ~CsvStream() {
-    if (f_) close();
+  ~CsvStream() {  // not closed: the run ended by an exception (bad input found late): nothing is left
+    if (!f_) return;
+    std::fclose(f_);
+    std::remove(tmp_.c_str());
+    unregister_temp_file(tmp_);
   }
   CsvStream(const CsvStream&) = delete;
   CsvStream& operator=(const CsvStream&) = delete;
@@ -188,6 +191,9 @@ std::vector<std::size_t> chosen_columns(const std::vector<std::string>& names, c
   const auto& outs = model.output_variables();
   for (const auto& name : names) {
     if (name == "t_s") continue;
+    if (name.empty() || name.front() == '-')  // an empty list (--columns ,) takes the next option as its value
+      throw UsageError(fmt::format("option --columns: expected output names separated by commas, got {}",
+                                   name.empty() ? "an empty name" : "the option '" + name + "' (an empty list?)"));
     const auto k = find_variable(outs, name);
     if (!k)
       throw UsageError(fmt::format("option --columns: {} has no output column '{}' (`trackdyn columns {}` lists them)",
@@ -251,7 +257,7 @@ int run_scenario(const RunOptions& o) {
     return kImpossible;
   }
   try {
-    sim::check_budget(prep.options());
+    sim::check_budget(prep.options(), prep.model.get());
   } catch (const ConfigError& e) {
     throw e.with_file(o.scenario);
   }
@@ -315,8 +321,10 @@ int run_scenario(const RunOptions& o) {
                   {"reason", res.verdict.reason}};
   if (!res.verdict.indicator.empty()) j[res.verdict.indicator] = res.verdict.indicator_max;
   j["summary"] = summary_json(outcome.summary);
+  auto methods = nlohmann::json::array();
+  for (const auto& m : res.stats.methods) methods.push_back({{"method", m.method}, {"from_s", m.from_s}});
   j["solver"] = {{"steps", res.stats.steps}, {"rejected_steps", res.stats.rejected_steps},
-                 {"rhs_evaluations", res.stats.rhs_evaluations}, {"cpu_s", cpu}, {"rows", rows}};
+                 {"rhs_evaluations", res.stats.rhs_evaluations}, {"cpu_s", cpu}, {"rows", rows}, {"methods", methods}};
   auto columns = nlohmann::json::array();
   columns.push_back({{"name", "t_s"}, {"unit", "s"}, {"doc", "time"}});
   for (const auto& v : outputs) columns.push_back({{"name", v.name}, {"unit", v.unit}, {"doc", v.doc}});
@@ -342,7 +350,11 @@ int run_scenario(const RunOptions& o) {
     for (const auto& [k, v] : summary.items())
       if (v.is_number() && std::isfinite(v.get<double>())) fmt::print(", {} {:.4g}", k, v.get<double>());
     fmt::print("\n  status: {}{}{}\n", sim::to_string(status), message.empty() ? "" : ": ", message);
-    fmt::print("  {} steps, {} RHS evaluations, {:.2f} ms CPU\n", res.stats.steps, res.stats.rhs_evaluations, 1e3 * cpu);
+    std::string used;
+    for (const auto& m : res.stats.methods)
+      used += fmt::format("{}{} from {:.4g} s", used.empty() ? "" : ", ", m.method, m.from_s);
+    fmt::print("  {} steps, {} RHS evaluations, {:.2f} ms CPU{}{}\n", res.stats.steps, res.stats.rhs_evaluations, 1e3 * cpu,
+               used.empty() ? "" : "; ", used);
   }
   if (out && o.plot) {
     const int rc = run_plot(model.name() == "planar" ? "run" : "generic", {o.out_dir});
