@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -25,6 +26,14 @@ namespace trackdyn::sim {
 namespace detail {
 
 namespace {
+
+// CVODE's name of a return flag; the library allocates it and the caller frees it.
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string out = name ? name : "unknown flag";
+  std::free(name);
+  return out;
+}
 class CvodeStepper final : public Stepper {
  public:
   CvodeStepper(const IntegratorOptions& o, const Model& m, ModelData& d, const int& mode, long& count, std::size_t n)
@@ -83,7 +92,7 @@ class CvodeStepper final : public Stepper {
     double tret = t_;
     const int flag = CVode(mem_, t_ + 1e6, y_, &tret, CV_ONE_STEP);
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-    if (flag < 0) throw std::runtime_error(std::string("CVode: ") + CVodeGetReturnFlagName(flag));
+    if (flag < 0) throw std::runtime_error("CVode: " + flag_name(flag));
     t_ = tret;
     const double* p = N_VGetArrayPointer(y_);
     cur_.assign(p, p + n_);
@@ -123,7 +132,7 @@ class CvodeStepper final : public Stepper {
     }
   }
   static void check(int flag, const char* what) {
-    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + CVodeGetReturnFlagName(flag));
+    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + flag_name(flag));
   }
 
   const IntegratorOptions& opt_;
