@@ -45,12 +45,13 @@ namespace {
 constexpr double kG = 9.81;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// Five wheels, each carrying an equal share of the contact length (wheel q at (q + 1/2) L / 5 - L/2):
-// with a central load and tributary spread the pressure is uniform, W / (L b).
-TrackModuleParams uniform_geometry(double L = 3.2, double mu = 0.8) {
+// n wheels (default five), each carrying an equal share of the contact length (wheel q at (q + 1/2) L / n
+// - L/2): with a central load, tributary spread and a whole number of shoes per wheel the pressure is
+// uniform, W / (L b).
+TrackModuleParams uniform_geometry(double L = 3.2, double mu = 0.8, int n = 5) {
   TrackModuleParams g;
   g.contact_length_m = L;
-  for (int q = 0; q < 5; ++q) g.wheel_x_m.push_back((q + 0.5) * L / 5 - 0.5 * L);
+  for (int q = 0; q < n; ++q) g.wheel_x_m.push_back((q + 0.5) * L / n - 0.5 * L);
   g.mu_longitudinal = mu;
   g.mu_lateral = mu;
   g.drive_wheel_radius_m = 0.249;
@@ -207,7 +208,7 @@ bool all_finite(const std::vector<double>& v) {
 TEST(ShearCells, TractionVsSlipMatchesClosedFormIntegral) {
   const double L = 3.2, K = 0.02, W = 40000.0, mu = 0.8, Vt = 2.0;
   const ShearCellsContact c(uniform_geometry(L, mu), layout(), params(K, 4, 2));
-  const ShearCellsContact fine(uniform_geometry(L, mu), layout(), params(K, 32, 2));
+  const ShearCellsContact coarse(uniform_geometry(L, mu), layout(), params(K, 1, 2));
   const TrackLoad load{W, 0.0, 0.0};
   // Uniform pressure: every cell carries W / (L b).
   std::vector<CellDiagnostics> cells(c.cell_count());
@@ -217,17 +218,99 @@ TEST(ShearCells, TractionVsSlipMatchesClosedFormIntegral) {
   for (double i : {0.002, 0.01, 0.05, 0.2, 0.6}) {
     const TrackKinematics k{Vt * (1.0 - i), 0.0, 0.0, Vt};  // slip i = 1 - v / V_t
     const double expected = closed_form_traction(mu, W, K, i, L);
-    // First-order upwind: within 1.5 % at 4 cells per shoe (dx = 4 cm), 0.2 % at 32, error falling ~1/dx.
-    const TrackForces f = steady_forces(c, k, load), ff = steady_forces(fine, k, load);
-    EXPECT_NEAR(f.longitudinal_N, expected, 1.5e-2 * expected) << "slip " << i;
-    EXPECT_NEAR(ff.longitudinal_N, expected, 2e-3 * expected) << "slip " << i;
-    EXPECT_LT(std::abs(ff.longitudinal_N - expected), 0.25 * std::abs(f.longitudinal_N - expected) + 1e-9 * W);
+    // The exponentially fitted transport is exact for steady uniform slip at any cell size (to rounding).
+    const TrackForces f = steady_forces(c, k, load), fc1 = steady_forces(coarse, k, load);
+    EXPECT_NEAR(f.longitudinal_N, expected, 1e-9 * expected) << "slip " << i;
+    EXPECT_NEAR(fc1.longitudinal_N, expected, 1e-9 * expected) << "slip " << i << ", one cell per shoe";
     EXPECT_NEAR(f.lateral_N, 0.0, 1e-9 * W);
     EXPECT_NEAR(f.moment_Nm, 0.0, 1e-9 * W * L);
     // The classic contact-time formula is exact for straight-line slip (j = i x), up to the midpoint rule.
     const ShearCellsContact classic(uniform_geometry(L, mu), layout(), params(K, 4, 2, ShearFormulation::Classic));
-    const TrackForces fc = classic.evaluate(k, load, {}, {});
-    EXPECT_NEAR(fc.longitudinal_N, expected, 5e-3 * expected + 1e-6 * W) << "classic, slip " << i;
+    const TrackForces fcl = classic.evaluate(k, load, {}, {});
+    EXPECT_NEAR(fcl.longitudinal_N, expected, 5e-3 * expected + 1e-6 * W) << "classic, slip " << i;
+  }
+}
+
+// Steady uniform slip in any direction, either belt direction, one cell per shoe: the force equals the
+// closed form F = -mu W [1 - K / (rho L) (1 - exp(-rho L / K))] v_s / |v_s| (rho = |v_s| / |V_t|: a
+// material point has slid j = v_s d / |V_t| at distance d from the entering edge, the stress opposes
+// v_s) over a range of rho L / K from 0.05 to 50, within 1e-9 (the bound is 0.5 %; the old
+// first-order upwind scheme was 5 % high at K = 0.05 m, i = 0.01, L = 1.6 m with 16 shoes). The time
+// integration of the states reaches the same force.
+TEST(ShearCells, OneCellPerShoeIsExactForSteadyUniformSlip) {
+  const double L = 1.6, K = 0.05, W = 40000.0, mu = 0.8;
+  const TrackLoad load{W, 0.0, 0.0};
+  auto closed = [&](double vsx, double vsy, double Vt, double& Fx, double& Fy) {
+    const double v = std::hypot(vsx, vsy), X = v * L / (K * std::abs(Vt));
+    const double g = 1.0 - (1.0 - std::exp(-X)) / X;
+    Fx = -mu * W * g * vsx / v;
+    Fy = -mu * W * g * vsy / v;
+  };
+  for (const auto& [pitch, wheels] : std::vector<std::pair<double, int>>{{0.1, 4}, {0.16, 5}}) {  // 16, 10 shoes
+    const ShearCellsContact c(uniform_geometry(L, mu, wheels), layout(pitch), params(K, 1, 2));
+    for (double X : {0.05, 0.1, 0.32, 1.0, 3.2, 10.0, 50.0}) {  // rho L / K
+      const double rho = X * K / L;
+      for (double Vt : {2.0, -2.0, 0.3})
+        for (double dir_deg : {0.0, 30.0, 90.0, 200.0}) {
+          // Sliding velocity v_s = (v_x - V_t, v_y) of magnitude rho |V_t| in direction dir_deg.
+          const double vsx = rho * std::abs(Vt) * std::cos(dir_deg * kDeg), vsy = rho * std::abs(Vt) * std::sin(dir_deg * kDeg);
+          const TrackKinematics k{Vt + vsx, vsy, 0.0, Vt};
+          double Fx = 0, Fy = 0;
+          closed(vsx, vsy, Vt, Fx, Fy);
+          const TrackForces f = steady_forces(c, k, load);
+          const double tol = 1e-9 * std::hypot(Fx, Fy) + 1e-12 * W;
+          EXPECT_NEAR(f.longitudinal_N, Fx, tol) << "pitch " << pitch << " rho L/K " << X << " V_t " << Vt << " dir " << dir_deg;
+          EXPECT_NEAR(f.lateral_N, Fy, tol) << "pitch " << pitch << " rho L/K " << X << " V_t " << Vt << " dir " << dir_deg;
+        }
+    }
+  }
+  // The case: K = 0.05 m, i = 0.01, L = 1.6 m, one cell per shoe of 0.1 m: F / (mu W) = 0.1442.
+  const ShearCellsContact c(uniform_geometry(L, mu, 4), layout(0.1), params(K, 1, 1));
+  const double Vt = 2.0, i = 0.01;
+  const TrackKinematics k{Vt * (1.0 - i), 0.0, 0.0, Vt};
+  const double expected = closed_form_traction(mu, W, K, i, L);
+  EXPECT_NEAR(expected / (mu * W), 0.1442, 1e-4);
+  EXPECT_NEAR(steady_forces(c, k, load).longitudinal_N, expected, 1e-9 * expected);
+  const double dt = 0.5 / c.stiffness_rate(k);
+  const std::vector<double> x = integrate_states(c, k, load, 8.0 * L / Vt + 8.0 * K / (i * Vt), dt);
+  std::vector<double> dx(c.state_size());
+  EXPECT_NEAR(c.evaluate(k, load, x, dx).longitudinal_N, expected, 1e-6 * expected);
+}
+
+// The fitted flux is continuous where the exponential fitting could divide by zero: at zero belt speed
+// (theta = |v_s| dx / (K |V_t|) -> infinity) the transport vanishes, the state rates tend to the local
+// law (v_s - |v_s| s) / K at most linearly in V_t (|change| <= 2 |V_t| / dx); at zero sliding (theta -> 0)
+// they tend to the rates at v_s = 0 linearly in v_s; subnormal and zero speeds give finite rates.
+TEST(ShearCells, FittedTransportIsContinuousAtZeroBeltSpeedAndZeroSlip) {
+  const ShearCellsContact c(m113_geometry(), layout(0.154, 0.38), params(0.02, 2, 2));
+  const TrackLoad load{55000.0, 0.0, 0.0};
+  const std::size_t n = c.state_size();
+  std::vector<double> x(n), d0(n), d1(n);
+  for (std::size_t q = 0; q < n; ++q) x[q] = 0.6 * std::sin(1.7 * static_cast<double>(q));  // |s| < 1
+  const double dx = c.cell_length_m();
+  for (const TrackKinematics base : {TrackKinematics{0.3, 0.1, 0.2, 0.0}, TrackKinematics{0.0, 0.0, 0.4, 0.0}}) {
+    c.evaluate(base, load, x, d0);
+    for (double eps : {1e-2, 1e-4, 1e-8, 1e-12, 1e-300, -1e-4, -1e-12}) {
+      TrackKinematics k = base;
+      k.belt_speed_mps = eps;
+      k.vx_mps += eps;  // the same sliding velocities
+      c.evaluate(k, load, x, d1);
+      for (std::size_t q = 0; q < n; ++q) {
+        ASSERT_TRUE(std::isfinite(d1[q]));
+        EXPECT_LE(std::abs(d1[q] - d0[q]), 2.0 * std::abs(eps) / dx * (1 + 1e-9) + 1e-12) << "V_t " << eps << " state " << q;
+      }
+    }
+  }
+  // Zero sliding with the belt running: rates at v_s = eps (uniform, along x) tend to those at v_s = 0.
+  for (double Vt : {2.0, 1e-6, 1e-300}) {
+    c.evaluate({Vt, 0.0, 0.0, Vt}, load, x, d0);
+    for (double eps : {1e-3, 1e-6, 1e-10, 1e-300}) {
+      c.evaluate({Vt + eps, 0.0, 0.0, Vt}, load, x, d1);
+      for (std::size_t q = 0; q < n; ++q) {
+        ASSERT_TRUE(std::isfinite(d1[q]));
+        EXPECT_LE(std::abs(d1[q] - d0[q]), 4.0 * eps / 0.02 + 1e-12) << "V_t " << Vt << " v_s " << eps;
+      }
+    }
   }
 }
 
@@ -372,7 +455,12 @@ TEST(ShearCells, ClassicDivergenceStudyMatchesItsLimits) {
     EXPECT_NEAR(r.contact_time_s * vt, d_trailing, 1e-9);
     EXPECT_NEAR(r.classic_shear_m, vs * d_trailing / vt, 1e-9 * r.classic_shear_m);
     EXPECT_NEAR(r.classic_stiffness_Nspm * vt, muW * g.contact_length_m / (2 * K), 2e-3 * muW * g.contact_length_m / K);
-    EXPECT_NEAR(r.transport_stiffness_Nspm, muW * Td / K, 1e-4 * muW * Td / K);
+    // Transport: dF/dv_x = -mu W T_d / K times the mean over the cells of d(ds_x/dt)/dv_x at s = 0. The
+    // fitted flux of a cell is a phi s + psi v_s / K with psi -> 1/2 as v_s -> 0, so a cell with an
+    // upwind neighbour has (1 - psi + psi) / K = 1 / K (as the continuous equation), the cell at the
+    // entering edge (no inflow) 1 / (2 K): the mean is (1 - 1 / (2 n_x)) / K over n_x columns.
+    const double nx = static_cast<double>(c.cells_x());
+    EXPECT_NEAR(r.transport_stiffness_Nspm, muW * Td / K * (1.0 - 0.5 / nx), 1e-4 * muW * Td / K);
     EXPECT_LE(r.transport_shear_m, j * (1 + 1e-6));
     EXPECT_LE(r.transport_force_N, muW * ((1 - std::exp(-j / K)) + Td * vs / K * std::exp(-j / K)) * (1 + 1e-6));
     if (vt <= 1e-3) {
@@ -449,26 +537,33 @@ TEST(ShearCells, PivotKinematicsGiveBoundedSmoothForcesAtZeroBeltSpeed) {
 // Convergence with the number of cells per shoe.
 
 TEST(ShearCells, ForcesConvergeWithCellsPerShoe) {
+  // A turning outer track: the sliding velocity varies along the patch (v_y + r x), so the fitted scheme
+  // (exact for uniform slip per cell) has the error of taking v_s at the cell centre: second order.
   const TrackModuleParams g = aligned_geometry();
   const TrackLoad load{55000.0, 0.1, 0.0};
-  const TrackKinematics k{4.0, 0.15, 0.25, 4.3};  // a turning outer track
-  std::vector<double> fx, fy, mz;
+  // (From 2 cells per shoe: at one cell per shoe the cells on the tributary boundaries of this layout are
+  // equidistant from two wheels, so the pressure distribution itself differs.)
   const std::vector<int> along = {2, 4, 8, 16, 32, 64};
-  for (int n : along) {
-    const ShearCellsContact c(g, layout(kAlignedPitch, 0.38), params(0.02, n, 2));
-    const TrackForces f = steady_forces(c, k, load);
-    fx.push_back(f.longitudinal_N);
-    fy.push_back(f.lateral_N);
-    mz.push_back(f.moment_Nm);
-  }
-  // Errors against the finest grid fall by about half per doubling (first-order upwind).
-  for (std::size_t q = 1; q + 1 < along.size(); ++q) {
-    for (const auto* v : {&fx, &fy, &mz}) {
-      const double e0 = std::abs((*v)[q - 1] - v->back()), e1 = std::abs((*v)[q] - v->back());
-      EXPECT_LT(e1, 0.75 * e0 + 1e-9 * load.normal_load_N) << "cells_along " << along[q];
+  for (const TrackKinematics k : {TrackKinematics{4.0, 0.15, 0.25, 4.3}, TrackKinematics{1.0, -0.3, 0.6, 1.2},
+                                  TrackKinematics{-2.0, 0.1, -0.4, -2.1}}) {
+    std::vector<double> fx, fy, mz;
+    for (int n : along) {
+      const ShearCellsContact c(g, layout(kAlignedPitch, 0.38), params(0.02, n, 2));
+      const TrackForces f = steady_forces(c, k, load);
+      fx.push_back(f.longitudinal_N);
+      fy.push_back(f.lateral_N);
+      mz.push_back(f.moment_Nm);
     }
+    // Errors against the finest grid fall at least 3.3-fold per doubling (second order: 4-fold less the
+    // finest grid's own error) down to rounding.
+    for (std::size_t q = 1; q + 1 < along.size(); ++q)
+      for (const auto* v : {&fx, &fy, &mz}) {
+        const double e0 = std::abs((*v)[q - 1] - v->back()), e1 = std::abs((*v)[q] - v->back());
+        EXPECT_LT(e1, e0 / 3.3 + 1e-9 * load.normal_load_N) << "cells_along " << along[q];
+      }
+    for (const auto* v : {&fx, &fy, &mz})  // two cells per shoe: within 0.5 % of the finest grid
+      EXPECT_LT(std::abs(v->front() - v->back()), 5e-3 * std::abs(v->back()));
   }
-  EXPECT_LT(std::abs(fy[3] - fy.back()), 2e-2 * std::abs(fy.back()));  // 16 cells per shoe: within 2 %
 }
 
 // ---------------------------------------------------------------------------------------------------

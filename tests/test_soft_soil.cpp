@@ -86,29 +86,33 @@ double bekker_sinkage(const soft::Soil& s, double b, double p) { return std::pow
 // Wong's straight-running theory, uniform pressure p = W / (b L), slip i (j = i x from the front):
 //   gross traction  F = b L (c + p tan phi) [1 - K / (i L) (1 - exp(-i L / K))]
 //   compaction resistance  R_c = b (k_c / b + k_phi) z0^(n+1) / (n + 1),  z0 = (p / (k_c/b + k_phi))^(1/n)
+// The shear transport (shared with shear_cells) is exact for steady uniform slip at any cell size, so
+// one cell per shoe gives the traction of the closed form over a range of i L / K from 0.05 to 50.
 TEST(SoftSoil, StraightRunningTractionAndCompactionMatchTheClosedForms) {
   const soft::Soil s = test_soil();
-  const SoftSoilContact c = make(s, 16, 2);
   const double W = 60000.0, Vt = 2.0, p = W / (kWidth * kLength), K = s.shear_deformation_modulus_m;
   const double tan_phi = std::tan(s.friction_angle_deg * kDeg);
   const double z0 = bekker_sinkage(s, kWidth, p);
   const double k_eq = s.k_c / kWidth + s.k_phi;
   const double Rc = kWidth * k_eq * std::pow(z0, s.n + 1.0) / (s.n + 1.0);
-  for (double i : {0.05, 0.1, 0.3}) {
-    const TrackKinematics k{Vt * (1.0 - i), 0.0, 0.0, Vt};
-    const TrackForces f = steady_forces(c, k, {W, 0.0, 0.0});
-    const double F = kWidth * kLength * (s.cohesion_Pa + p * tan_phi) * (1.0 - K / (i * kLength) * (1.0 - std::exp(-i * kLength / K)));
-    EXPECT_NEAR(f.longitudinal_N, F, 1e-2 * F) << "slip " << i;
-    EXPECT_NEAR(-f.motion_resistance_N, Rc, 1e-2 * Rc) << "slip " << i;
-    EXPECT_NEAR(f.lateral_N, 0.0, 1e-9 * W);
-    EXPECT_NEAR(f.moment_Nm, 0.0, 1e-9 * W * kLength);
-    std::vector<double> x(c.state_size()), d(c.diagnostic_variables().size());
-    c.cells().steady_state(k, x);
-    c.diagnostics(k, {W, 0.0, f.longitudinal_N}, x, d);
-    const auto col = [&](const char* name) { return d[*find_variable(c.diagnostic_variables(), name)]; };
-    EXPECT_NEAR(col("sinkage_mean_m"), z0, 1e-3 * z0);
-    EXPECT_NEAR(col("slip"), i, 1e-12);
-    EXPECT_NEAR(col("drawbar_pull_N"), F - Rc, 2e-2 * F);
+  for (int along : {1, 16}) {
+    const SoftSoilContact c = make(s, along, 2);
+    for (double i : {0.05 * K / kLength, 0.5 * K / kLength, 0.05, 0.1, 0.3, 50 * K / kLength}) {
+      const TrackKinematics k{Vt * (1.0 - i), 0.0, 0.0, Vt};
+      const TrackForces f = steady_forces(c, k, {W, 0.0, 0.0});
+      const double F = kWidth * kLength * (s.cohesion_Pa + p * tan_phi) * (1.0 - K / (i * kLength) * (1.0 - std::exp(-i * kLength / K)));
+      EXPECT_NEAR(f.longitudinal_N, F, 1e-9 * F) << "slip " << i << ", cells along " << along;
+      EXPECT_NEAR(-f.motion_resistance_N, Rc, 1e-2 * Rc) << "slip " << i;
+      EXPECT_NEAR(f.lateral_N, 0.0, 1e-9 * W);
+      EXPECT_NEAR(f.moment_Nm, 0.0, 1e-9 * W * kLength);
+      std::vector<double> x(c.state_size()), d(c.diagnostic_variables().size());
+      c.cells().steady_state(k, x);
+      c.diagnostics(k, {W, 0.0, f.longitudinal_N}, x, d);
+      const auto col = [&](const char* name) { return d[*find_variable(c.diagnostic_variables(), name)]; };
+      EXPECT_NEAR(col("sinkage_mean_m"), z0, 1e-3 * z0);
+      EXPECT_NEAR(col("slip"), i, 1e-12);
+      EXPECT_NEAR(col("drawbar_pull_N"), F - Rc, 1e-2 * Rc + 1e-9 * F);
+    }
   }
 }
 

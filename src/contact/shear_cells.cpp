@@ -204,11 +204,44 @@ LoadStatus ShearCellsContact::wheel_loads(const TrackLoad& load, std::span<doubl
   return status;
 }
 
+// The exponentially fitted upwind flux of the transport (docs/shear_cells.md, sec. 5.3). A cell of
+// length dx with sliding rate r = |v_s| / K and transport rate a = |V_t| / dx has, in a steady state,
+// the profile s = s_hat + (s_in - s_hat) e^(-theta xi/dx) (xi from its inflow face, theta = r / a,
+// s_hat = v_s / |v_s|); its outflow face value in terms of its cell average s is
+//     o = phi s + (1 - phi) s_hat,   phi(theta) = theta / (e^theta - 1),
+// and the flux a o = (a phi) s + psi v_s / K with psi(theta) = (1 - phi) / theta (no division by V_t or
+// |v_s|). `fitted` returns a phi and psi: bounded (0 <= a phi <= a, 0 <= psi <= 1/2), Lipschitz in
+// (r, a), smooth away from r = a = 0; a = 0 (belt at rest) gives no transport; a series near theta = 0.
+namespace {
+// With inv_a = 1 / a (0 when a is 0 or subnormal). theta < 1/4: series of psi to theta^9 (next term 5.3e-10
+// theta^11, below 1e-16); else e = exp(-theta): phi = theta e / (1 - e), psi = (1 - e - theta e) /
+// (theta (1 - e)), one exponential and one division.
+inline void fitted(double r, double a, double inv_a, double& a_phi, double& psi) {
+  if (!(r < 700.0 * a)) {  // theta >= 700 (or a = 0): phi = theta e^-theta ~ 0, psi = 1 / theta
+    a_phi = 0.0;
+    psi = r > 0.0 ? a / r : 0.0;
+    return;
+  }
+  const double t = r * inv_a;
+  if (t < 0.25) {  // psi = 1/2 - t/12 + t^3/720 - t^5/30240 + t^7/1209600 - t^9/47900160
+    const double t2 = t * t;
+    psi = 0.5 - t * (1.0 / 12.0 -
+                     t2 * (1.0 / 720.0 - t2 * (1.0 / 30240.0 - t2 * (1.0 / 1209600.0 - t2 * (1.0 / 47900160.0)))));
+    a_phi = a - r * psi;  // a phi = a (1 - theta psi)
+  } else {
+    const double e = std::exp(-t), d = 1.0 - e;
+    const double q = 1.0 / (t * d);
+    psi = (d - t * e) * q;
+    a_phi = r * t * e * q;
+  }
+}
+}  // namespace
+
 // One pass over the cells: state derivatives and, per road wheel, the sums of the stress utilisation
 // u over its cells (sx = sum u_x, sy = sum u_y, sm = sum (mu_T x u_y - mu_L y u_x)). The forces are
 // linear in the wheel loads: F_x = -mu_L sum_w p_w A sx_w with p_w = N_w / A_w. Rows (fixed y) are
-// contiguous in the state vector; inside a row the columns of one wheel are a contiguous run, so the
-// inner loops are plain reductions the compiler can vectorise.
+// contiguous in the state vector; inside a row the columns of one wheel are a contiguous run, swept in
+// the direction the track material moves (from the entering edge), each cell passing its outflow flux on.
 template <bool Classic>
 void ShearCellsContact::sweep(const TrackKinematics& k, std::span<const double> s, std::span<double> ds, double* sx,
                               double* sy, double* sm) const {
@@ -217,11 +250,12 @@ void ShearCellsContact::sweep(const TrackKinematics& k, std::span<const double> 
   const double vt = k.belt_speed_mps, w = k.yaw_rate_radps, vy = k.vy_mps;
   const double half = 0.5 * geom_.contact_length_m;
   const double a = std::abs(vt) / dx_;  // transport rate |c| / dx
+  const double inv_a = a > 1e-300 ? 1.0 / a : 0.0;  // (0 for a subnormal a: no overflow to inf)
   const double Td = damping_time_s_;
   const bool forward = vt >= 0.0;       // material enters at the front (x = +L/2)
   const double inv_vt = 1.0 / std::max(std::abs(vt), kMinBeltSpeed);
   const double* xc = xc_.data();
-  const std::size_t nw = geom_.wheel_x_m.size();
+  const std::size_t nw = geom_.wheel_x_m.size(), nr = runs_.size();
   std::fill(sx, sx + nw, 0.0);
   std::fill(sy, sy + nw, 0.0);
   std::fill(sm, sm + nw, 0.0);
@@ -231,57 +265,63 @@ void ShearCellsContact::sweep(const TrackKinematics& k, std::span<const double> 
     const double vsx2 = vsx * vsx;
     const double* srow = Classic ? nullptr : s.data() + 2 * iy * nx_;
     double* drow = Classic ? nullptr : ds.data() + 2 * iy * nx_;
-    // Stress utilisation of cell ix with upwind neighbour state (upx, upy); writes its derivatives.
-    auto cell = [&](std::size_t ix, double upx, double upy, double& ux, double& uy) __attribute__((always_inline)) {
-      const double x = xc[ix];
-      const double vsy = vy + w * x;
-      const double v = std::sqrt(vsx2 + vsy * vsy);
-      if constexpr (Classic) {
-        const double d = forward ? half - x : x + half;  // distance from the entering edge
-        const double g = v > 0.0 ? janosi(v * d * inv_vt, K) / v : 0.0;  // |j| = v t, direction of j = of v
-        ux = g * vsx;
-        uy = g * vsy;
-      } else {
-        const double sxc = srow[2 * ix], syc = srow[2 * ix + 1];
-        const double dsx = (vsx - v * sxc) * invK + a * (upx - sxc);
-        const double dsy = (vsy - v * syc) * invK + a * (upy - syc);
-        drow[2 * ix] = dsx;
-        drow[2 * ix + 1] = dsy;
-        // Transient damping, saturated so that the friction limit is never exceeded.
-        const double tx = sxc + Td * dsx, ty = syc + Td * dsy;
-        const double u2 = tx * tx + ty * ty;
-        const double f = 1.0 / std::sqrt(std::max(1.0, u2));  // 1 inside the unit disc
-        ux = tx * f;
-        uy = ty * f;
-      }
-    };
-    for (const Run& r : runs_) {
+    double fx_in = 0.0, fy_in = 0.0;  // flux into the next cell downstream (0 at the entering edge)
+    for (std::size_t q = 0; q < nr; ++q) {
+      const Run& run = runs_[forward ? nr - 1 - q : q];  // from the entering edge
       double rx = 0.0, ry = 0.0, rxy = 0.0;  // sums of u_x, u_y, x u_y over the run
-      auto add = [&](std::size_t ix, double upx, double upy) __attribute__((always_inline)) {
-        double ux, uy;
-        cell(ix, upx, upy, ux, uy);
-        rx += ux;
-        ry += uy;
-        rxy += xc[ix] * uy;
-      };
-      std::size_t b = r.begin, e = r.end;
-      // The cell at the entering edge has inflow 0; every other cell's upwind neighbour is in the row.
-      if (Classic) {
-        for (std::size_t ix = b; ix < e; ++ix) add(ix, 0.0, 0.0);
-      } else if (forward) {
-        const bool edge = e == nx_;
-        if (edge) --e;
-        for (std::size_t ix = b; ix < e; ++ix) add(ix, srow[2 * ix + 2], srow[2 * ix + 3]);
-        if (edge) add(nx_ - 1, 0.0, 0.0);
-      } else {
-        if (b == 0) add(b++, 0.0, 0.0);
-        for (std::size_t ix = b; ix < e; ++ix) add(ix, srow[2 * ix - 2], srow[2 * ix - 1]);
+      // Blocks of cells in the direction of the material: first the sliding velocities and flux
+      // coefficients of the block (independent per cell, so the exponentials overlap), then the states.
+      constexpr std::size_t kBlock = 32;
+      const std::size_t len = run.end - run.begin;
+      for (std::size_t b0 = 0; b0 < len; b0 += kBlock) {
+        const std::size_t m = std::min(kBlock, len - b0);
+        std::array<double, kBlock> VY, V, AP, PS;  // NOLINT: written for j < m before any read
+        std::array<std::size_t, kBlock> IX;        // NOLINT
+        for (std::size_t j = 0; j < m; ++j) {
+          const std::size_t ix = forward ? run.end - 1 - (b0 + j) : run.begin + b0 + j;
+          IX[j] = ix;
+          const double vsy = vy + w * xc[ix];
+          VY[j] = vsy;
+          V[j] = std::sqrt(vsx2 + vsy * vsy);
+          if constexpr (!Classic) fitted(V[j] * invK, a, inv_a, AP[j], PS[j]);
+        }
+        for (std::size_t j = 0; j < m; ++j) {
+          const std::size_t ix = IX[j];
+          const double x = xc[ix], vsy = VY[j], v = V[j];
+          double ux, uy;  // stress utilisation of the cell
+          if constexpr (Classic) {
+            const double d = forward ? half - x : x + half;  // distance from the entering edge
+            const double g = v > 0.0 ? janosi(v * d * inv_vt, K) / v : 0.0;  // |j| = v t, direction of j = of v
+            ux = g * vsx;
+            uy = g * vsy;
+          } else {
+            const double sxc = srow[2 * ix], syc = srow[2 * ix + 1];
+            const double a_phi = AP[j], psi = PS[j];
+            // The cell's outflow flux a o = a phi s + psi v_s / K, passed on downstream.
+            const double fx_out = a_phi * sxc + psi * vsx * invK, fy_out = a_phi * syc + psi * vsy * invK;
+            const double dsx = (vsx - v * sxc) * invK + fx_in - fx_out;
+            const double dsy = (vsy - v * syc) * invK + fy_in - fy_out;
+            fx_in = fx_out;
+            fy_in = fy_out;
+            drow[2 * ix] = dsx;
+            drow[2 * ix + 1] = dsy;
+            // Transient damping, saturated so that the friction limit is never exceeded.
+            const double tx = sxc + Td * dsx, ty = syc + Td * dsy;
+            const double u2 = tx * tx + ty * ty;
+            const double f = 1.0 / std::sqrt(std::max(1.0, u2));  // 1 inside the unit disc
+            ux = tx * f;
+            uy = ty * f;
+          }
+          rx += ux;
+          ry += uy;
+          rxy += x * uy;
+        }
       }
-      if (r.wheel >= 0) {
-        const auto q = static_cast<std::size_t>(r.wheel);
-        sx[q] += rx;
-        sy[q] += ry;
-        sm[q] += mu_t * rxy - mu_l * y * rx;  // moment about C per unit (-p A): x F_y - y F_x
+      if (run.wheel >= 0) {
+        const auto qw = static_cast<std::size_t>(run.wheel);
+        sx[qw] += rx;
+        sy[qw] += ry;
+        sm[qw] += mu_t * rxy - mu_l * y * rx;  // moment about C per unit (-p A): x F_y - y F_x
       }
     }
   }
@@ -409,20 +449,23 @@ void ShearCellsContact::steady_state(const TrackKinematics& k, std::span<double>
     throw ConfigError({}, "x", fmt::format("expected {} shear states, got {}", 2 * cell_count(), x.size()));
   const double invK = 1.0 / params_.shear_modulus_m;
   const double vt = k.belt_speed_mps, w = k.yaw_rate_radps, a = std::abs(vt) / dx_;
+  const double inv_a = a > 1e-300 ? 1.0 / a : 0.0;  // (0 for a subnormal a: no overflow to inf)
   for (std::size_t iy = 0; iy < ny_; ++iy) {
-    double upx = 0.0, upy = 0.0;
+    double fx_in = 0.0, fy_in = 0.0;  // flux from the upwind cell
     for (std::size_t q = 0; q < nx_; ++q) {
       const std::size_t ix = vt >= 0.0 ? nx_ - 1 - q : q;  // upwind order
       const std::size_t c = iy * nx_ + ix;
       const double vsx = k.vx_mps - w * yc_[iy] - vt, vsy = k.vy_mps + w * xc_[ix];
-      const double v = std::sqrt(vsx * vsx + vsy * vsy);
-      const double den = v * invK + a;
-      if (den > 0.0) {  // 0 = (v_s - |v_s| s)/K + a (s_up - s)
-        x[2 * c] = (vsx * invK + a * upx) / den;
-        x[2 * c + 1] = (vsy * invK + a * upy) / den;
+      const double r = std::sqrt(vsx * vsx + vsy * vsy) * invK;
+      double a_phi, psi;
+      fitted(r, a, inv_a, a_phi, psi);
+      const double den = r + a_phi;
+      if (den > 0.0) {  // 0 = (v_s - |v_s| s)/K + f_in - (a phi s + psi v_s / K)
+        x[2 * c] = ((1.0 - psi) * vsx * invK + fx_in) / den;
+        x[2 * c + 1] = ((1.0 - psi) * vsy * invK + fy_in) / den;
       }
-      upx = x[2 * c];
-      upy = x[2 * c + 1];
+      fx_in = a_phi * x[2 * c] + psi * vsx * invK;
+      fy_in = a_phi * x[2 * c + 1] + psi * vsy * invK;
     }
   }
 }

@@ -9,9 +9,11 @@
 // the grid at c = -V_t (V_t = belt speed, + when driving forward: material enters at the front; when
 // reversing it enters at the rear). Each cell carries the shear state s = (s_x, s_y), |s| < 1, the
 // Janosi-Hanamoto utilisation 1 - exp(-|j|/K) in the direction of the shear displacement j. It obeys
-//     ds/dt + c ds/dx = (v_slide - |v_slide| s) / K          (upwind in x, s = 0 at the entering edge)
+//     ds/dt + c ds/dx = (v_slide - |v_slide| s) / K          (s = 0 at the entering edge)
 // which for monotonic sliding is exactly dj/dt + c dj/dx = v_slide with tau = p mu (1 - e^{-|j|/K}),
-// stays bounded and smooth at zero belt speed, and becomes Coulomb friction for K -> 0.
+// stays bounded and smooth at zero belt speed, and becomes Coulomb friction for K -> 0. Discretised
+// with finite volumes and an exponentially fitted upwind flux (each cell's outflow face value from the
+// exact steady profile inside the cell): exact for steady uniform slip at any cell size.
 // Stress: tau = -p (mu_L u_x, mu_T u_y), u = sat(s + T_d ds/dt) (|u| <= 1; the damping term acts only
 // while the states change, see docs). Track axes as contact_model.hpp (x forward, y left, origin C).
 #include <array>
