@@ -143,12 +143,14 @@ void add_fmu_command(CLI::App& app, int& exit_code) {
   struct Options {
     std::string scenario, out;
     std::vector<std::string> sets;
+    bool quiet = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("fmu", "package a scenario as an FMI 2.0 co-simulation FMU (docs/cosimulation.md)");
   cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
   cmd->add_option("--out", o->out, "the FMU file to write, NAME.fmu (NAME is its model identifier)")->required();
   cmd->add_option("--set", o->sets, "override a scenario parameter, e.g. drive.cletrac.brake_factor=1.4");
+  cmd->add_flag("--quiet,-q", o->quiet, "no report on stdout");
   cmd->callback([o, &exit_code] {
     const fs::path out(o->out);
     if (out.extension() != ".fmu") throw UsageError(fmt::format("--out: expected a file NAME.fmu, got '{}'", o->out));
@@ -186,7 +188,8 @@ void add_fmu_command(CLI::App& app, int& exit_code) {
     }
     fs::rename(tmp, out);
     unregister_temp_file(tmp);
-    fmt::print("{}: {} inputs, {} outputs, GUID {}\n", o->out, prep.model->input_variables().size(),
+    if (!o->quiet)
+      fmt::print("{}: {} inputs, {} outputs, GUID {}\n", o->out, prep.model->input_variables().size(),
                prep.model->output_variables().size(), guid);
     exit_code = kOk;
   });

@@ -171,6 +171,11 @@ double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC
 
 // The summary statistics as JSON (null where a statistic has no value).
 // The plausibility warnings of the inputs (also printed to stderr as they are read).
+// The report's first line: the scenario's name and the overrides it was run with (as the plots' titles).
+std::string run_label(const analysis::PreparedScenario& prep, const RunOptions& o) {
+  return analysis::with_overrides(prep.setup.name.empty() ? o.scenario : prep.setup.name, o.sets);
+}
+
 nlohmann::json warnings_json(const analysis::PreparedScenario& prep) {
   auto a = nlohmann::json::array();
   for (const auto& w : prep.warnings) a.push_back(w.text());
@@ -250,8 +255,7 @@ int run_scenario(const RunOptions& o) {
       write_echo(dir, prep, j["provenance"]["utc_time"].get<std::string>());
     }
     if (!o.quiet)
-      fmt::print("trackdyn run: {}\n  status: impossible: {}\n", prep.setup.name.empty() ? o.scenario : prep.setup.name,
-                 prep.impossible);
+      fmt::print("trackdyn run: {}\n  status: impossible: {}\n", run_label(prep, o), prep.impossible);
     else
       fmt::print(stderr, "trackdyn: {}\n", prep.impossible);
     return kImpossible;
@@ -338,7 +342,7 @@ int run_scenario(const RunOptions& o) {
   }
 
   if (!o.quiet) {
-    fmt::print("trackdyn run: {}\n", prep.setup.name.empty() ? o.scenario : prep.setup.name);
+    fmt::print("trackdyn run: {}\n", run_label(prep, o));
     for (const auto& line : prep.report) fmt::print("  {}\n", line);
     const auto yaw = find_variable(model.state_variables(), "yaw_rate_radps");
     for (const auto& e : res.events) {
@@ -479,7 +483,7 @@ void require_planar(const std::string& scenario, const std::vector<std::string>&
 struct StudyOptions {
   std::string scenario, out_dir, steps = "0.1,0.03,0.01,0.003,0.001,0.0003,0.0001";
   std::vector<std::string> sets;
-  bool plot = false;
+  bool plot = false, quiet = false;
 };
 
 // Fixed-step RK4 at each step size, plus the adaptive reference: yaw rate at the first drive event
@@ -500,15 +504,17 @@ int run_timestep_study(const StudyOptions& o) {
   auto prep = dynamics::prepare_run(o.scenario, o.sets);
   if (!o.out_dir.empty()) check_output_folder(o.out_dir);  // before the runs, not after them
   if (!prep.calibration_failure.empty()) {
-    fmt::print("stationary calibration: {}\n", prep.calibration_failure);
+    fmt::print(o.quiet ? stderr : stdout, "{}stationary calibration: {}\n", o.quiet ? "trackdyn: " : "",
+               prep.calibration_failure);
     return kImpossible;
   }
   std::unique_ptr<OutputDir> out;
   if (!o.out_dir.empty()) out = std::make_unique<OutputDir>(o.out_dir);
   fmt::memory_buffer csv;
   fmt::format_to(std::back_inserter(csv), "method,step_s,event_time_s,yaw_rate_at_event_radps,cpu_s,steps,rhs_evaluations,status\n");
-  fmt::print("{:>10} {:>12} {:>14} {:>18} {:>10} {:>9}\n", "method", "step [s]", "event t [s]", "yaw rate [rad/s]",
-             "CPU [ms]", "steps");
+  if (!o.quiet)
+    fmt::print("{:>10} {:>12} {:>14} {:>18} {:>10} {:>9}\n", "method", "step [s]", "event t [s]", "yaw rate [rad/s]",
+               "CPU [ms]", "steps");
   auto one = [&](const char* method, double dt, dynamics::SimulationOptions opt) {
     opt.output_interval_s = 0.0;
     const double c0 = cpu_seconds();
@@ -520,8 +526,9 @@ int run_timestep_study(const StudyOptions& o) {
                    has ? fmt::format("{:.9g}", yr) : "", cpu, res.steps, res.rhs_evaluations, dynamics::to_string(res.status));
     // No event: "-" in the table (an empty cell in the CSV), never a "nan".
     const auto cell = [&](double v) { return has && std::isfinite(v) ? fmt::format("{:.6f}", v) : std::string("-"); };
-    fmt::print("{:>10} {:>12.6g} {:>14} {:>18} {:>10.3f} {:>9}  {}\n", method, dt, cell(te), cell(yr), 1e3 * cpu, res.steps,
-               has ? "" : "(no event)");
+    if (!o.quiet)
+      fmt::print("{:>10} {:>12.6g} {:>14} {:>18} {:>10.3f} {:>9}  {}\n", method, dt, cell(te), cell(yr), 1e3 * cpu,
+                 res.steps, has ? "" : "(no event)");
   };
   auto reference = prep.options;
   reference.integrator.method = dynamics::IntegrationMethod::Dopri5;
@@ -550,29 +557,38 @@ int run_timestep_study(const StudyOptions& o) {
 
 // The stationary circle with the drum locked (Thuvesen 1997, sec. 6.2, first manoeuvre): track forces,
 // stationary brake torque Mbs and engine torque Mm, the inputs of the brake-turn runs.
-int run_stationary(const std::string& scenario, const std::vector<std::string>& sets, const std::string& out_dir) {
+int run_stationary(const std::string& scenario, const std::vector<std::string>& sets, const std::string& out_dir,
+                   bool quiet) {
   require_planar(scenario, sets, "stationary");
   const auto prep = dynamics::prepare_run(scenario, sets);
   if (!out_dir.empty()) check_output_folder(out_dir);
   if (prep.calibration.empty())
     throw ConfigError(scenario, "stationary_calibration", "the scenario has no stationary_calibration group");
-  fmt::print("stationary circle, brake locked (U = {:.4f}): {}\n", prep.calibration_value("speed_ratio"), prep.scenario.name);
+  fmt::memory_buffer text;
+  auto it = std::back_inserter(text);
+  fmt::format_to(it, "stationary circle, brake locked (U = {:.4f}): {}\n", prep.calibration_value("speed_ratio"),
+                 prep.scenario.name);
   nlohmann::json c = nlohmann::json::object();
   for (const auto& [k, v] : prep.calibration) {
-    fmt::print("  {:<30} {:>14}\n", k, std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("-"));
+    fmt::format_to(it, "  {:<30} {:>14}\n", k, std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("-"));
     c[k] = v;
   }
   c["status"] = prep.calibration_status;
-  fmt::print("  {:<30} {:>14}\n", "status", prep.calibration_status);
+  fmt::format_to(it, "  {:<30} {:>14}\n", "status", prep.calibration_status);
   if (!prep.calibration_failure.empty()) {
     c["reason"] = prep.calibration_failure;
-    fmt::print("  {}\n", prep.calibration_failure);
+    fmt::format_to(it, "  {}\n", prep.calibration_failure);
   }
+  if (!quiet) fwrite(text.data(), 1, text.size(), stdout);
   if (!out_dir.empty())
     OutputDir(out_dir).write("stationary.json",
                              nlohmann::json{{"scenario_file", scenario}, {"stationary", c}, {"provenance", provenance(sets)}}.dump(2) + "\n");
   // No circle (beyond the friction limit, ...) or an unstable one: computed and reported, exit 3.
-  return prep.calibration_status == "stable" ? kOk : kImpossible;
+  if (prep.calibration_status == "stable") return kOk;
+  if (quiet)  // the report is not shown: say on stderr why the exit code is not 0
+    fmt::print(stderr, "trackdyn: stationary circle {}{}{}\n", prep.calibration_status,
+               prep.calibration_failure.empty() ? "" : ": ", prep.calibration_failure);
+  return kImpossible;
 }
 
 void add_study_commands(CLI::App& app, int& exit_code) {
@@ -580,13 +596,15 @@ void add_study_commands(CLI::App& app, int& exit_code) {
     struct StationaryOptions {
       std::string scenario, out;
       std::vector<std::string> sets;
+      bool quiet = false;
     };
     auto so = std::make_shared<StationaryOptions>();
     auto* st = app.add_subcommand("stationary", "stationary circle with the steering brake locked: track forces, Mbs, Mm");
     st->add_option("scenario", so->scenario, "scenario YAML with a stationary_calibration group")->required();
     st->add_option("--set", so->sets, "override a scenario parameter");
     st->add_option("--out", so->out, "write stationary.json here");
-    st->callback([so, &exit_code] { exit_code = run_stationary(so->scenario, so->sets, so->out); });
+    st->add_flag("--quiet,-q", so->quiet, "no report on stdout");
+    st->callback([so, &exit_code] { exit_code = run_stationary(so->scenario, so->sets, so->out, so->quiet); });
   }
   auto* study = app.add_subcommand("study", "parameter studies");
   study->require_subcommand(1);
@@ -597,6 +615,7 @@ void add_study_commands(CLI::App& app, int& exit_code) {
   ts->add_option("--set", o->sets, "override a scenario parameter");
   ts->add_option("--out", o->out_dir, "write timestep_study.csv here");
   ts->add_flag("--plot", o->plot, "also write PNG plots (needs --out)");
+  ts->add_flag("--quiet,-q", o->quiet, "no table on stdout");
   ts->callback([o, &exit_code] { exit_code = run_timestep_study(*o); });
 }
 

@@ -26,7 +26,7 @@ struct Options {
   std::vector<std::string> sets;
   std::string belt_speeds = "10,3,1,0.3,0.1,0.03,0.01,0.003,0.001,0.0003,0.0001,0.00003,0.00001";
   double slide_speed_mps = 0.001, duration_s = 1.0;
-  bool plot = false;
+  bool plot = false, quiet = false;
 };
 
 int run(const Options& o) {
@@ -65,17 +65,20 @@ int run(const Options& o) {
   if (!o.out_dir.empty()) check_output_folder(o.out_dir);
   const auto rows = contact::belt_speed_study(transport, load, o.slide_speed_mps, o.duration_s, speeds);
   const double muW = c.geometry().mu_longitudinal * load.normal_load_N;
-  fmt::print("classic vs transport shear formulation, one track, load {:.0f} N, K = {:g} m, sliding {:g} m/s for {:g} s\n",
-             load.normal_load_N, p.shear_modulus_m, o.slide_speed_mps, o.duration_s);
-  fmt::print("{:>12} {:>12} {:>12} {:>12} {:>11} {:>11} {:>14} {:>14}\n", "V_t [m/s]", "t_c [s]", "j clas [m]",
-             "j tran [m]", "F clas/muW", "F tran/muW", "k clas [N s/m]", "k tran [N s/m]");
+  if (!o.quiet) {
+    fmt::print("classic vs transport shear formulation, one track, load {:.0f} N, K = {:g} m, sliding {:g} m/s for {:g} s\n",
+               load.normal_load_N, p.shear_modulus_m, o.slide_speed_mps, o.duration_s);
+    fmt::print("{:>12} {:>12} {:>12} {:>12} {:>11} {:>11} {:>14} {:>14}\n", "V_t [m/s]", "t_c [s]", "j clas [m]",
+               "j tran [m]", "F clas/muW", "F tran/muW", "k clas [N s/m]", "k tran [N s/m]");
+  }
   std::string csv =
       "belt_speed_mps,contact_time_s,slid_distance_m,classic_shear_m,transport_shear_m,classic_force_N,"
       "transport_force_N,steady_force_N,classic_stiffness_Nspm,transport_stiffness_Nspm,mu_load_N\n";
   for (const auto& r : rows) {
-    fmt::print("{:>12.4g} {:>12.4g} {:>12.4g} {:>12.4g} {:>11.4f} {:>11.4f} {:>14.4g} {:>14.4g}\n", r.belt_speed_mps,
-               r.contact_time_s, r.classic_shear_m, r.transport_shear_m, r.classic_force_N / muW,
-               r.transport_force_N / muW, r.classic_stiffness_Nspm, r.transport_stiffness_Nspm);
+    if (!o.quiet)
+      fmt::print("{:>12.4g} {:>12.4g} {:>12.4g} {:>12.4g} {:>11.4f} {:>11.4f} {:>14.4g} {:>14.4g}\n", r.belt_speed_mps,
+                 r.contact_time_s, r.classic_shear_m, r.transport_shear_m, r.classic_force_N / muW,
+                 r.transport_force_N / muW, r.classic_stiffness_Nspm, r.transport_stiffness_Nspm);
     csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", r.belt_speed_mps,
                        r.contact_time_s, r.slid_distance_m, r.classic_shear_m, r.transport_shear_m, r.classic_force_N,
                        r.transport_force_N, r.steady_force_N, r.classic_stiffness_Nspm, r.transport_stiffness_Nspm, muW);
@@ -104,6 +107,7 @@ void add_shear_cells_study(CLI::App& app, int& exit_code) {
   cmd->add_option("--set", o->sets, "override a scenario parameter");
   cmd->add_option("--out", o->out_dir, "write classic_divergence.csv here");
   cmd->add_flag("--plot", o->plot, "also write classic_divergence.png (needs --out)");
+  cmd->add_flag("--quiet,-q", o->quiet, "no table on stdout");
   cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }
 

@@ -141,15 +141,13 @@ std::string charts_csv(const std::vector<steady::ChartRow>& rows, const char* he
   return fmt::to_string(out);
 }
 
-// Plausibility warnings of values given on the command line: printed, or errors with --strict.
+// Plausibility warnings of values given on the command line: printed and listed, or errors with --strict.
 void report(const std::vector<schema::Warning>& warnings) {
-  for (const auto& w : warnings) {
-    if (io::load_policy().strict) throw ConfigError(w.file, w.field, w.message + ", an error with --strict");
-    if (io::load_policy().on_warning) io::load_policy().on_warning(w);
-  }
+  for (const auto& w : warnings) io::report_warning(w);
 }
 
 int run_steady(const SteadyOptions& o) {
+  const io::WarningCollector collect;  // every warning of the inputs, for steady.json
   // Everything is read and validated before any file is written.
   if (o.out_given && o.out_dir.empty()) throw UsageError("--out: expected a folder name, got an empty string");
   if (o.steer_given && o.steer_ratio.empty())
@@ -172,28 +170,22 @@ int run_steady(const SteadyOptions& o) {
       throw UsageError("give the specific rolling resistance once: --srr or --set "
                        "terrain.specific_rolling_resistance=..., not both");
   }
-  const Vehicle vehicle = load_vehicle(o.vehicle_file, vehicle_sets);
-  if (!vehicle_sets.empty()) {  // values changed by --set (the file's own are checked on reading)
-    auto ws = schema::plausibility_warnings(vehicle);
-    for (auto& w : ws) w.file = o.vehicle_file + " (--set)";
-    report(ws);
-  }
+  const Vehicle vehicle = load_vehicle(o.vehicle_file, vehicle_sets);  // reports the overrides' warnings too
   Terrain terrain = o.terrain_file.empty() ? default_hard_ground() : load_terrain(o.terrain_file);
   if (o.mu) terrain_sets.push_back(fmt::format("friction_coefficient={}", *o.mu));
   if (o.srr) terrain_sets.push_back(fmt::format("specific_rolling_resistance={}", *o.srr));
   for (const auto& kv : terrain_sets) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) throw UsageError("--set terrain." + kv + ": expected key=value");
+    std::string implausible;
     try {
-      schema::set_field(terrain, kv.substr(0, eq), kv.substr(eq + 1));
+      implausible = schema::set_field(terrain, kv.substr(0, eq), kv.substr(eq + 1));
     } catch (const ConfigError& e) {
       throw ConfigError(o.terrain_file.empty() ? "command line" : o.terrain_file, "terrain." + e.field(), e.problem());
     }
-  }
-  if (!terrain_sets.empty()) {
-    auto ws = schema::plausibility_warnings(terrain);
-    for (auto& w : ws) w.file = "command line (--mu/--srr/--set)", w.field = "terrain." + w.field;
-    report(ws);
+    // The value given here only (the file's own values were checked as it was read).
+    if (!implausible.empty())
+      io::report_warning({"command line (--mu/--srr/--set)", "terrain." + kv.substr(0, eq), implausible});
   }
   if (o.steer_ratio.empty() == o.radius.empty()) throw UsageError("give exactly one of --steer-ratio and --radius");
   steady::SteadyCase base;
@@ -250,6 +242,9 @@ int run_steady(const SteadyOptions& o) {
     summary["geometric_ratio"] = results.front().geometric_ratio;
     summary["operating_condition_limit"] = results.front().operating_condition_limit;
     summary["summary"] = summarise(results, cases);
+    auto warnings = nlohmann::json::array();  // as in run's summary.json and sweep.json
+    for (const auto& w : collect.warnings()) warnings.push_back(w.text());
+    summary["warnings"] = warnings;
     summary["results_file"] = "steady.csv";
     summary["provenance"] = provenance(o.sets);
     out.write("steady.json", summary.dump(2) + "\n");

@@ -32,6 +32,8 @@ namespace py = pybind11;
 using namespace trackdyn;
 
 namespace {
+// How Python callers ask for strict mode: named in the errors it makes.
+constexpr const char* kStrictSwitch = "strict=True";
 py::object json_text_to_py(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 py::object json_to_py(const nlohmann::json& j) { return json_text_to_py(j.dump()); }
 py::array_t<double> array_of(const std::vector<double>& v) {
@@ -96,7 +98,7 @@ struct RunRecord {
 RunRecord run_one(const RunRequest& rq, std::optional<double> output_interval_s,
                   const std::optional<std::vector<std::string>>& columns, bool strict) {
   RunRecord r;
-  const io::WarningCollector strict_scope(strict);  // on this (worker) thread: warnings are errors if strict
+  const io::WarningCollector strict_scope(strict, kStrictSwitch);  // on this (worker) thread: warnings are errors if strict
   r.prep = analysis::prepare_scenario(rq.scenario, rq.overrides);
   if (!r.prep.impossible.empty()) return r;  // a physical status: nothing to simulate
   if (output_interval_s) {
@@ -235,7 +237,7 @@ class PyLoading {
  public:
   explicit PyLoading(bool strict) : strict_(strict) {}
   PyLoading& enter() {
-    collector_.emplace(strict_);
+    collector_.emplace(strict_, kStrictSwitch);
     return *this;
   }
   void exit(const py::object&, const py::object&, const py::object&) {
@@ -479,11 +481,19 @@ py::object elementwise(double (*f)(double), const py::object& x) {
   return out;
 }
 
-int cli_main(std::vector<std::string> args) {
+// `strict_switch`: how the caller asks for --strict, named in its errors (trackdyn.sweep: "strict=True").
+int cli_main(std::vector<std::string> args, const std::string& strict_switch) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   py::gil_scoped_release release;
+  auto& policy = io::load_policy();
+  struct Restore {
+    std::string& s;
+    std::string saved;
+    ~Restore() { s = saved; }
+  } restore{policy.strict_switch, policy.strict_switch};
+  policy.strict_switch = strict_switch;
   return cli::run_cli(static_cast<int>(args.size()), argv.data());
 }
 }  // namespace
@@ -546,7 +556,7 @@ PYBIND11_MODULE(_trackdyn, m) {
   m.def("slip_radius", [](const py::object& x) { return elementwise(&steady::slip_radius, x); }, py::arg("track_force"));
   m.def("suggest", [](const std::string& name, const std::vector<std::string>& known) { return schema::suggest(name, known); },
         py::arg("name"), py::arg("known"));
-  m.def("cli_main", &cli_main, py::arg("argv"));
+  m.def("cli_main", &cli_main, py::arg("argv"), py::arg("strict_switch") = "--strict");
 
   py::class_<PySimulator>(m, "Simulator", "The step API of a prepared scenario (see trackdyn.Simulator).")
       .def(py::init<const io::Document&, const std::vector<std::string>&>(), py::arg("scenario"), py::arg("overrides"))

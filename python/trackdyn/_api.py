@@ -166,7 +166,7 @@ def _cli_capturing_stderr(argv):
         saved = os.dup(2)
         try:
             os.dup2(err.fileno(), 2)
-            rc = _native.cli_main(["trackdyn"] + [str(a) for a in argv])
+            rc = _native.cli_main(["trackdyn"] + [str(a) for a in argv], "strict=True")
         finally:
             os.dup2(saved, 2)
             os.close(saved)

@@ -48,7 +48,10 @@ std::vector<WarningCollector*>& collectors() {
 }
 }  // namespace
 
-WarningCollector::WarningCollector(bool strict) : strict_(strict) { collectors().push_back(this); }
+WarningCollector::WarningCollector(bool strict, std::string strict_switch)
+    : strict_(strict), strict_switch_(std::move(strict_switch)) {
+  collectors().push_back(this);
+}
 WarningCollector::~WarningCollector() {
   auto& s = collectors();
   if (const auto it = std::find(s.begin(), s.end(), this); it != s.end()) s.erase(it);
@@ -63,6 +66,17 @@ bool strict_loading() {
   if (load_policy().strict) return true;
   const auto& s = collectors();
   return std::any_of(s.begin(), s.end(), [](const WarningCollector* c) { return c->strict_; });
+}
+std::string strict_error_suffix() {
+  const auto& s = collectors();
+  for (auto it = s.rbegin(); it != s.rend(); ++it)
+    if ((*it)->strict_) return ", an error with " + (*it)->strict_switch_;
+  return ", an error with " + load_policy().strict_switch;
+}
+void report_warning(const schema::Warning& w, bool print) {
+  if (strict_loading()) throw ConfigError(w.file, w.field, w.message + strict_error_suffix());
+  WarningCollector::report(w);
+  if (print && load_policy().on_warning) load_policy().on_warning(w);
 }
 
 namespace {
@@ -224,10 +238,9 @@ struct YamlReader::Impl {
   void plausible(double v, const std::string& p, const schema::Spec& spec) {
     auto why = schema::plausibility_violation(v, spec);
     if (why.empty()) return;
-    if (strict_loading()) throw ConfigError({}, p, why + ", an error with --strict");
+    if (strict_loading()) throw ConfigError({}, p, why + strict_error_suffix());
     schema::Warning w{label, p, why};
-    WarningCollector::report(w);
-    if (load_policy().on_warning && !reported) load_policy().on_warning(w);
+    report_warning(w, !reported);
     warnings.push_back(std::move(w));
   }
   double number(const YAML::Node& n, const std::string& p, const schema::Spec& spec) {
@@ -529,9 +542,8 @@ bool YamlReader::has_group(std::string_view name, bool) const {
 void report_override_warning(const std::string& label, const std::string& path, const std::string& why,
                              std::vector<schema::Warning>* warnings) {
   const std::string file = label + " (--set)";
-  if (strict_loading()) throw ConfigError(file, path, why + ", an error with --strict");
   schema::Warning w{file, path, why};
-  WarningCollector::report(w);
+  report_warning(w, false);
   if (load_policy().on_warning)
     cached<bool>("override warning\n" + file + "\n" + path, [&] {
       load_policy().on_warning(w);

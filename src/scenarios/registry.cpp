@@ -164,20 +164,24 @@ const ModelEntry& scenario_model(const io::Document& scenario, const std::vector
   }
 }
 
+std::string with_overrides(const std::string& name, const std::vector<std::string>& overrides) {
+  std::string list;
+  for (const auto& kv : overrides) {
+    if (kv.starts_with("name=")) return name;
+    list += (list.empty() ? "" : ", ") + kv;
+  }
+  return list.empty() ? name : name + " [with " + list + "]";
+}
+
 namespace {
 // The echoed scenario's name shows the overrides it was run with: a fixed name ("kb = 1.3") no longer
 // describes a run with --set drive.cletrac.brake_factor=1.5 (unless an override sets the name itself).
 void label_echo(PreparedScenario& p, const std::vector<std::string>& overrides) {
   if (overrides.empty() || p.echo.empty()) return;
-  std::string list;
-  for (const auto& kv : overrides) {
-    if (kv.starts_with("name=")) return;
-    list += (list.empty() ? "" : ", ") + kv;
-  }
   auto j = nlohmann::json::parse(p.echo.front().text, nullptr, false);
   if (!j.is_object()) return;
   const std::string name = j.value("name", std::string());
-  j["name"] = (name.empty() ? p.file : name) + " [with " + list + "]";
+  j["name"] = with_overrides(name.empty() ? p.file : name, overrides);
   p.echo.front().text = j.dump(2) + "\n";
 }
 }  // namespace

@@ -284,3 +284,69 @@ def test_generic_plots_label_with_meanings_not_raw_names():
             {"name": "wheel_2_load_N", "unit": "N", "doc": "force of the track on road wheel 2 (1 = front), + up"}]
     assert "road wheel" in _generic._group_meaning(cols) and "wheel_1_load_N" not in _generic._group_meaning(cols)
     assert _generic._meaning(cols[0]).startswith("force of the track")
+
+
+# ---------------------------------------------------------------- leftovers: steady.json, headers, -q, strict wording
+
+def test_steady_json_lists_the_warnings_of_file_set_and_options(cli, examples, tmp_path):
+    v = tmp_path / "v.yaml"
+    v.write_text((examples / "vehicles/cvrt.yaml").read_text().replace("gauge_m: ", "gauge_m: 1000 # ", 1))
+    p = subprocess.run([cli, "steady", v, "-n", "2", "--speed", "400", "--set", "vehicle.mass_kg=20",
+                        "--out", tmp_path / "o", "-q"], capture_output=True, text=True)
+    assert p.returncode in (0, 3), p.stderr
+    w = json.loads((tmp_path / "o" / "steady.json").read_text())["warnings"]
+    assert any("track.gauge_m" in x and "1000" in x for x in w)       # the file's value
+    assert any("mass_kg" in x and "(--set)" in x for x in w)           # an override
+    assert any("--speed" in x for x in w)                              # an option
+    assert len(w) == 3, w                                              # each once, none repeated as (--set)
+    assert p.stderr.count("warning:") == 3, p.stderr
+    clean = subprocess.run([cli, "steady", examples / "vehicles/cvrt.yaml", "-n", "2", "--out", tmp_path / "c", "-q"],
+                           capture_output=True, text=True)
+    assert clean.returncode == 0 and json.loads((tmp_path / "c" / "steady.json").read_text())["warnings"] == []
+    strict = subprocess.run([cli, "--strict", "steady", v, "-n", "2", "--out", tmp_path / "s", "-q"],
+                            capture_output=True, text=True)
+    assert strict.returncode == 2 and "track.gauge_m" in strict.stderr and "with --strict" in strict.stderr
+    assert not (tmp_path / "s").exists() or not any((tmp_path / "s").iterdir())
+
+
+def test_run_header_shows_the_overrides(cli, brake_turn):
+    p = subprocess.run([cli, "run", brake_turn, "--set", "drive.cletrac.brake_factor=1.5", "--set", "duration_s=0.2"],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.splitlines()[0] == ("trackdyn run: Brake turn, kb = 1.3 (Gerbert & Olsson) "
+                                        "[with drive.cletrac.brake_factor=1.5, duration_s=0.2]")
+    named = subprocess.run([cli, "run", brake_turn, "--set", "duration_s=0.2", "--set", "name=mine"],
+                           capture_output=True, text=True)
+    assert named.returncode == 0 and named.stdout.splitlines()[0] == "trackdyn run: mine"
+
+
+@pytest.mark.parametrize("args", [
+    ["study", "timestep", "{bt}", "--steps", "0.01", "--set", "duration_s=0.2"],
+    ["study", "classic-divergence", "{sc}", "--belt-speeds", "1,0.1", "--time", "0.1"],
+    ["stationary", "{bt}"],
+])
+def test_study_and_stationary_commands_accept_q(cli, examples, brake_turn, args):
+    argv = [a.format(bt=brake_turn, sc=examples / "scenarios/shear_cells_step_steer_5mps.yaml") for a in args]
+    loud = subprocess.run([cli, *argv], capture_output=True, text=True)
+    assert loud.returncode == 0 and loud.stdout.strip(), loud.stderr
+    for q in ("-q", "--quiet"):
+        p = subprocess.run([cli, *argv, q], capture_output=True, text=True)
+        assert p.returncode == 0 and p.stdout == "", (p.returncode, p.stdout, p.stderr)
+
+
+def test_strict_messages_name_the_switch_the_caller_used(cli, brake_turn, tmp_path, examples):
+    with pytest.raises(trackdyn.ConfigError) as e:
+        trackdyn.run(brake_turn, {"vehicle.mass_kg": 20}, strict=True)
+    assert "an error with strict=True" in str(e.value) and "--strict" not in str(e.value)
+    with pytest.raises(trackdyn.ConfigError) as e:
+        trackdyn.load_vehicle(examples / "vehicles/cvrt.yaml", {"track.gauge_m": 1600}, strict=True)
+    assert "strict=True" in str(e.value) and "--strict" not in str(e.value)
+    study = tmp_path / "study.yaml"
+    study.write_text(f"scenario: {brake_turn}\nset: ['duration_s=0.2', 'vehicle.mass_kg=20']\n"
+                     "sampling: list\nparameters: [{path: drive.cletrac.brake_factor}]\ncases: [{values: [1.3]}]\n")
+    with pytest.raises(trackdyn.ConfigError) as e:
+        trackdyn.sweep(study, strict=True)
+    assert "strict=True" in str(e.value) and "--strict" not in str(e.value)
+    p = subprocess.run([cli, "--strict", "run", brake_turn, "--set", "vehicle.mass_kg=20", "-q"],
+                       capture_output=True, text=True)
+    assert p.returncode == 2 and "an error with --strict" in p.stderr and "strict=True" not in p.stderr

@@ -24,6 +24,7 @@ inline constexpr std::size_t kDefaultMaxYamlBytes = std::size_t{1} << 20;  // 1 
 struct LoadPolicy {
   std::size_t max_file_bytes = kDefaultMaxYamlBytes;  // larger files (and strings) are refused unread
   bool strict = false;                                 // plausibility warnings become ConfigErrors
+  std::string strict_switch = "--strict";              // how the user asked for `strict` (named in errors)
   std::function<void(const schema::Warning&)> on_warning;  // called for every warning (e.g. print it)
 };
 // The process-wide policy (the CLI sets it from --strict and --max-yaml-bytes).
@@ -33,10 +34,11 @@ LoadPolicy& load_policy();
 // (also of a file read before from io/cache.hpp's caches, whose LoadPolicy::on_warning is not
 // repeated) and of overrides. Collectors nest; each receives every warning once. A strict collector
 // makes warnings on this thread ConfigErrors while it lives, as LoadPolicy::strict does for the
-// process (Python's strict=True). Create and destroy on the same thread, innermost first.
+// process (Python's strict=True); `strict_switch` is how the caller asked for it, named in the errors.
+// Create and destroy on the same thread, innermost first.
 class WarningCollector {
  public:
-  explicit WarningCollector(bool strict = false);
+  explicit WarningCollector(bool strict = false, std::string strict_switch = "strict mode");
   ~WarningCollector();
   WarningCollector(const WarningCollector&) = delete;
   WarningCollector& operator=(const WarningCollector&) = delete;
@@ -46,11 +48,20 @@ class WarningCollector {
 
  private:
   bool strict_;
+  std::string strict_switch_;
   std::vector<schema::Warning> warnings_;
   friend bool strict_loading();
+  friend std::string strict_error_suffix();
 };
 // LoadPolicy::strict, or a strict WarningCollector alive on this thread: warnings are errors.
 bool strict_loading();
+// ", an error with S": S names the switch that made warnings errors (the innermost strict collector's,
+// e.g. Python's "strict=True", else LoadPolicy::strict_switch, the CLI's "--strict").
+std::string strict_error_suffix();
+// One plausibility warning `w` of a value read or given: a ConfigError (with strict_error_suffix())
+// while strict_loading(), else passed to every WarningCollector of this thread and, if `print`, to
+// LoadPolicy::on_warning.
+void report_warning(const schema::Warning& w, bool print = true);
 
 // A path that cannot be read as a file: missing, a directory, unreadable, too large. file() is the path.
 class UnreadableFile : public ConfigError {

@@ -117,6 +117,10 @@ PreparedScenario prepare_scenario(const io::Document& scenario, const std::vecto
 // `model:` each time). ConfigErrors name the scenario.
 PreparedScenario prepare_scenario(const ModelEntry& model, const io::Document& scenario,
                                   const std::vector<std::string>& overrides, const PrepareOptions& options = {});
+// A run's label: "NAME [with a=1, b=2]" (the overrides it was run with), or NAME when there are none or
+// one of them sets the name itself. The echoed scenario's name and the CLI's report use it (the plots
+// label their titles the same way).
+std::string with_overrides(const std::string& name, const std::vector<std::string>& overrides);
 // The model a scenario (with overrides, `model=NAME` among them) names: what prepare_scenario uses.
 const ModelEntry& scenario_model(const io::Document& scenario, const std::vector<std::string>& overrides = {});
 
