@@ -48,6 +48,7 @@ std::string guid_of(const analysis::PreparedScenario& prep, const std::string& i
                      b & 0xffffffffffffull);
 }
 
+// The shortest text that reads back as exactly `v`.
 std::string real_text(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "0"; }
 
 void write_file(const fs::path& path, const std::string& text) {
@@ -63,9 +64,11 @@ std::string model_description(const analysis::PreparedScenario& prep, const std:
   // Start values: an input's is its schedule's value at t = 0 (what acts until the importer sets it).
   std::vector<double> u0(in.size());
   m.scheduled_inputs(0.0, u0);
+  const auto params = capi::fmu_parameters(prep);
   std::set<std::string> units;
   for (const auto& v : in) units.insert(v.unit);
   for (const auto& v : out) units.insert(v.unit);
+  for (const auto& p : params) units.insert(p.unit);
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   x += fmt::format(
       "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" generationTool=\"trackdyn "
@@ -106,6 +109,12 @@ std::string model_description(const analysis::PreparedScenario& prep, const std:
         xml_escape(capi::fmu_variable_name(false, v)), vr++, discrete ? "discrete" : "continuous", xml_escape(v.doc),
         xml_escape(v.unit));
   }
+  // Parameters: set before fmi2ExitInitializationMode (applied as --set overrides, checked as they are).
+  for (const auto& p : params)
+    x += fmt::format(
+        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"parameter\" variability=\"fixed\" "
+        "initial=\"exact\" description=\"{}\">\n      <Real unit=\"{}\" start=\"{}\"/>\n    </ScalarVariable>\n",
+        xml_escape(capi::fmu_parameter_name(p)), vr++, xml_escape(p.doc), xml_escape(p.unit), real_text(p.start));
   x += "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n";
   for (std::size_t k = 0; k < out.size(); ++k) x += fmt::format("      <Unknown index=\"{}\"/>\n", in.size() + k + 1);
   x += "    </Outputs>\n    <InitialUnknowns>\n";
@@ -189,8 +198,8 @@ void add_fmu_command(CLI::App& app, int& exit_code) {
     fs::rename(tmp, out);
     unregister_temp_file(tmp);
     if (!o->quiet)
-      fmt::print("{}: {} inputs, {} outputs, GUID {}\n", o->out, prep.model->input_variables().size(),
-               prep.model->output_variables().size(), guid);
+      fmt::print("{}: {} inputs, {} outputs, {} parameters, GUID {}\n", o->out, prep.model->input_variables().size(),
+                 prep.model->output_variables().size(), capi::fmu_parameters(prep).size(), guid);
     exit_code = kOk;
   });
 }

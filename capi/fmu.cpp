@@ -4,11 +4,13 @@
 // negative step, a set of an output, NaN) is fmi2Error with a logged message; no exception leaves it.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <exception>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -77,11 +79,14 @@ struct Instance {
   fmi2CallbackFunctions callbacks{};
   bool logging = false;
   std::string resources;
-  analysis::PreparedScenario prep;
+  analysis::PreparedScenario prep;  // the packaged scenario with the parameters set so far
   std::unique_ptr<sim::Simulator> sim;
   State state = State::Instantiated;
   double start_time = 0.0;
+  std::optional<double> tolerance;  // fmi2SetupExperiment's, kept when a parameter prepares the scenario again
   std::vector<double> inputs;  // values set by the importer (NaN: not set, the scenario's schedule acts)
+  std::vector<capi::FmuParameter> params;  // the model description's parameters (value references after outputs)
+  std::vector<double> param_values;        // NaN: not set, the packaged scenario's value acts
   bool failed = false;
 
   void log(fmi2Status status, const char* category, const std::string& message) const {
@@ -94,6 +99,26 @@ struct Instance {
   }
   std::size_t n_inputs() const { return prep.model->input_variables().size(); }
   std::size_t n_outputs() const { return prep.model->output_variables().size(); }
+  std::size_t n_variables() const { return n_inputs() + n_outputs() + params.size(); }
+  std::string scenario_file() const { return resources + "/" + capi::kFmuScenarioFile; }
+
+  // Prepares the packaged scenario with the parameters set (as --set overrides: the same checks and
+  // messages). ConfigError on a bad value; the instance is unchanged then.
+  void prepare(const std::vector<double>& values) {
+    std::vector<std::string> overrides;
+    for (std::size_t k = 0; k < params.size(); ++k)
+      if (!std::isnan(values[k])) overrides.push_back(fmt::format("{}={}", params[k].path, values[k]));
+    auto p = analysis::prepare_scenario(scenario_file(), overrides);
+    if (!p.impossible.empty())
+      throw ConfigError(scenario_file(), "", "the scenario cannot be run with these parameters: " + p.impossible);
+    if (p.model->input_variables().size() != n_inputs() || p.model->output_variables().size() != n_outputs())
+      throw ConfigError(scenario_file(), "", "these parameters change the FMU's inputs or outputs: package it with --set instead");
+    for (const auto& w : p.warnings) log(fmi2Warning, "logAll", "plausibility warning: " + w.text());
+    if (tolerance) p.setup.integrator.relative_tolerance = *tolerance;
+    sim.reset();  // it steps the model being replaced
+    prep = std::move(p);
+    param_values = values;
+  }
 };
 
 Instance* as_instance(fmi2Component c) { return static_cast<Instance*>(c); }
@@ -148,9 +173,9 @@ std::string read_text(const std::string& path) {
 void check_refs(const Instance& in, const fmi2ValueReference vr[], std::size_t nvr) {
   if (nvr > 0 && !vr) throw ConfigError({}, "vr", "NULL value references");
   for (std::size_t k = 0; k < nvr; ++k)
-    if (vr[k] >= in.n_inputs() + in.n_outputs())
+    if (vr[k] >= in.n_variables())
       throw ConfigError({}, "vr", fmt::format("no variable with value reference {} (the FMU has {})", vr[k],
-                                              in.n_inputs() + in.n_outputs()));
+                                              in.n_variables()));
 }
 
 void start(Instance& in) {
@@ -205,12 +230,14 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
       log(fmt::format("fmi2Instantiate: GUID '{}' does not match this FMU's '{}'", fmuGUID ? fmuGUID : "(NULL)", guid));
       return nullptr;
     }
-    in->prep = analysis::prepare_scenario(in->resources + "/" + capi::kFmuScenarioFile);
+    in->prep = analysis::prepare_scenario(in->scenario_file());
     if (!in->prep.impossible.empty()) {
       log("fmi2Instantiate: the scenario cannot be run: " + in->prep.impossible);
       return nullptr;
     }
     in->inputs.assign(in->n_inputs(), std::nan(""));
+    in->params = capi::fmu_parameters(in->prep);
+    in->param_values.assign(in->params.size(), std::nan(""));
     in->log(fmi2OK, "logAll", fmt::format("instantiated '{}' ({} model)", in->prep.setup.name, in->prep.setup.model));
     return in.release();
   } catch (const std::exception& e) {
@@ -231,6 +258,7 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
       if (!(tolerance >= 1e-14 && tolerance <= 0.1))
         return in.error(fmt::format("fmi2SetupExperiment: tolerance {} outside [1e-14, 0.1]", tolerance));
       in.prep.setup.integrator.relative_tolerance = tolerance;
+      in.tolerance = tolerance;
     }
     in.start_time = startTime;
     return fmi2OK;
@@ -264,6 +292,9 @@ fmi2Status fmi2Reset(fmi2Component c) {
                  {State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated, State::Error},
                  [&](Instance& in) {
                    in.sim.reset();
+                   in.tolerance.reset();
+                   if (std::any_of(in.param_values.begin(), in.param_values.end(), [](double v) { return !std::isnan(v); }))
+                     in.prepare(std::vector<double>(in.params.size(), std::nan("")));  // the packaged values again
                    in.inputs.assign(in.n_inputs(), std::nan(""));
                    in.start_time = 0.0;
                    in.failed = false;
@@ -279,8 +310,13 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
                    if (nvr > 0 && !value) return in.error("fmi2GetReal: NULL value array");
                    std::vector<double> y, scheduled(in.n_inputs());
                    in.prep.model->scheduled_inputs(in.sim->time(), scheduled);
-                   const std::size_t nu = in.n_inputs();
+                   const std::size_t nu = in.n_inputs(), ny = in.n_outputs();
                    for (std::size_t k = 0; k < nvr; ++k) {
+                     if (vr[k] >= nu + ny) {  // a parameter: the value set, else the packaged scenario's
+                       const std::size_t j = vr[k] - nu - ny;
+                       value[k] = std::isnan(in.param_values[j]) ? in.params[j].start : in.param_values[j];
+                       continue;
+                     }
                      if (vr[k] < nu) {  // the value set, else the schedule's value acting now
                        const double u = in.sim->data().inputs[vr[k]];
                        value[k] = std::isnan(u) ? scheduled[vr[k]] : u;
@@ -299,17 +335,43 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
                    check_refs(in, vr, nvr);
                    if (nvr > 0 && !value) return in.error("fmi2SetReal: NULL value array");
                    const auto& vars = in.prep.model->input_variables();
+                   const std::size_t nu = in.n_inputs(), ny = in.n_outputs();
+                   auto name_of = [&](fmi2ValueReference r) {
+                     return r < nu ? capi::fmu_variable_name(true, vars[r])
+                                   : r < nu + ny ? capi::fmu_variable_name(false, in.prep.model->output_variables()[r - nu])
+                                                 : capi::fmu_parameter_name(in.params[r - nu - ny]);
+                   };
+                   std::vector<double> params = in.param_values;
+                   bool any_param = false;
                    for (std::size_t k = 0; k < nvr; ++k) {
-                     if (vr[k] >= in.n_inputs())
-                       return in.error(fmt::format(
-                           "fmi2SetReal: '{}' (value reference {}) is an output; only inputs can be set",
-                           capi::fmu_variable_name(false, in.prep.model->output_variables()[vr[k] - in.n_inputs()]),
-                           vr[k]));
+                     if (vr[k] >= nu && vr[k] < nu + ny)
+                       return in.error(fmt::format("fmi2SetReal: '{}' (value reference {}) is an output; only inputs "
+                                                   "and parameters can be set",
+                                                   name_of(vr[k]), vr[k]));
                      if (!std::isfinite(value[k]))
-                       return in.error(fmt::format("fmi2SetReal: '{}': expected a finite value, got {}",
-                                                   capi::fmu_variable_name(true, vars[vr[k]]), value[k]));
+                       return in.error(fmt::format("fmi2SetReal: '{}': expected a finite value, got {}", name_of(vr[k]),
+                                                   value[k]));
+                     if (vr[k] >= nu + ny) {
+                       // Fixed parameters: before the first step only (FMI 2.0, variability "fixed").
+                       if (in.state == State::StepComplete)
+                         return in.error(fmt::format("fmi2SetReal: '{}' is a fixed parameter: set it before "
+                                                     "fmi2ExitInitializationMode (or after fmi2Reset)",
+                                                     name_of(vr[k])));
+                       params[vr[k] - nu - ny] = value[k];
+                       any_param = true;
+                     }
+                   }
+                   if (any_param) {  // checked and applied as --set overrides; a bad value changes nothing
+                     const bool running = in.sim != nullptr;
+                     try {
+                       in.prepare(params);
+                     } catch (const ConfigError& e) {
+                       return in.error(fmt::format("fmi2SetReal: {}", e.what()));
+                     }
+                     if (running) start(in);  // in initialization mode: the run starts again with them
                    }
                    for (std::size_t k = 0; k < nvr; ++k) {
+                     if (vr[k] >= nu) continue;
                      if (in.sim) in.sim->set_input(vr[k], value[k]);  // range checked here (ConfigError)
                      in.inputs[vr[k]] = value[k];
                    }

@@ -46,7 +46,8 @@ py::dict rows_to_dict(const std::vector<schema::DocRow>& rows) {
   for (const auto& r : rows)
     out[py::str(r.path)] = py::dict(py::arg("type") = r.type, py::arg("unit") = r.unit,
                                     py::arg("default") = r.default_value, py::arg("range") = r.range,
-                                    py::arg("plausible") = r.plausible, py::arg("doc") = r.doc);
+                                    py::arg("plausible") = r.plausible, py::arg("doc") = r.doc,
+                                    py::arg("required_by") = r.required_by);
   return out;
 }
 

@@ -27,6 +27,9 @@ check "input causality" "grep -q 'name=\"inputs.brake_torque_Nm\" valueReference
 check "output" "grep -q 'name=\"outputs.yaw_rate_radps\" valueReference=\"[0-9]*\" causality=\"output\" variability=\"continuous\"' <<< \"\$xml\""
 check "guid matches" "grep -q \"guid=\\\"\$(unzip -p '$work/brake_turn.fmu' resources/guid.txt)\\\"\" <<< \"\$xml\""
 check "stop time" "grep -q 'stopTime=\"10\"' <<< \"\$xml\""
+check "parameter with start value" "grep -A1 'name=\"parameters.drive.cletrac.brake_factor\" valueReference=\"[0-9]*\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\"' <<< \"\$xml\" | grep -q 'start=\"1.4\"'"
+check "parameter with unit" "grep -A1 'name=\"parameters.vehicle.mass_kg\"' <<< \"\$xml\" | grep -q 'unit=\"kg\"'"
+check "summary counts parameters" "grep -q 'outputs, [0-9]* parameters, GUID' '$work/out.txt'"
 # the packaged scenario runs by itself
 mkdir "$work/res" && (cd "$work/res" && unzip -q "$work/brake_turn.fmu" 'resources/*')
 "$exe" run "$work/res/resources/scenario.yaml" -q > /dev/null 2>&1

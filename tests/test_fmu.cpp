@@ -2,6 +2,7 @@
 // FMU's binary with dlopen, instantiates it, steps it with communication steps of 1 ms and 10 ms, and
 // compares with the native step API; misuse must be fmi2Error with a logged message.
 #include <dlfcn.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +10,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -51,7 +54,8 @@ struct Fmu {
   fs::path dir;
   std::string guid, resources;
   std::map<std::string, fmi2ValueReference> vr;
-  std::map<std::string, double> start;  // inputs' start values
+  std::map<std::string, double> start;  // inputs' and parameters' start values
+  std::map<std::string, std::string> causality, variability;
   std::vector<std::string> outputs;  // output names in value-reference order
   fmi2ValueReference first_output = 0;
   void* lib = nullptr;
@@ -83,6 +87,8 @@ struct Fmu {
       const std::string name = attribute(xml, at, "name");
       const auto r = static_cast<fmi2ValueReference>(std::stoul(attribute(xml, at, "valueReference")));
       vr[name] = r;
+      causality[name] = attribute(xml, at, "causality");
+      variability[name] = attribute(xml, at, "variability");
       if (attribute(xml, at, "causality") == "output") {
         if (outputs.empty()) first_output = r;
         outputs.push_back(name);
@@ -145,7 +151,9 @@ struct Comparison {
   int fmu_mode_step = -1, native_mode_step = -1;
 };
 
-Comparison compare(Fmu& fmu, const std::string& scenario, const std::vector<std::string>& overrides, double h, int n) {
+// `set_up(c, initialization_mode)` is called before and in initialisation mode (e.g. to set parameters).
+Comparison compare(Fmu& fmu, const std::string& scenario, const std::vector<std::string>& overrides, double h, int n,
+                   const std::function<void(fmi2Component, bool)>& set_up = {}) {
   Comparison r;
   const auto prep = analysis::prepare_scenario(scenario, overrides);
   sim::Simulator native(*prep.model, prep.setup.integrator);
@@ -154,7 +162,9 @@ Comparison compare(Fmu& fmu, const std::string& scenario, const std::vector<std:
   EXPECT_NE(c, nullptr);
   if (!c) return r;
   EXPECT_EQ(fmu.setup(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+  if (set_up) set_up(c, false);
   EXPECT_EQ(fmu.enter(c), fmi2OK);
+  if (set_up) set_up(c, true);
   EXPECT_EQ(fmu.exit(c), fmi2OK);
   const auto mode = find_variable(prep.model->output_variables(), "drive_mode");
   const double mode0 = mode ? native.outputs()[*mode] : 0.0;
@@ -273,7 +283,7 @@ TEST(Fmu, MisuseIsAnErrorWithALoggedMessage) {
   const double one = 1.0, nan = std::nan(""), negative = -1.0;
   EXPECT_EQ(fmu.set_real(c, &yaw, 1, &one), fmi2Error);  // a set of an output
   EXPECT_TRUE(logged("'outputs.yaw_rate_radps' (value reference")) << (g_log.empty() ? "" : g_log.back());
-  EXPECT_TRUE(logged("is an output; only inputs can be set"));
+  EXPECT_TRUE(logged("is an output; only inputs and parameters can be set"));
   EXPECT_EQ(fmu.set_real(c, &brake, 1, &nan), fmi2Error);
   EXPECT_TRUE(logged("'inputs.brake_torque_Nm': expected a finite value"));
   EXPECT_EQ(fmu.set_real(c, &brake, 1, &negative), fmi2Error);
@@ -321,5 +331,84 @@ TEST(Fmu, ATerminalVerdictDiscardsTheStepWithItsReason) {
   EXPECT_EQ(fmu.get_boolean_status(c, fmi2Terminated, &terminated), fmi2OK);
   EXPECT_EQ(terminated, fmi2True);
   EXPECT_EQ(fmu.terminate(c), fmi2OK);
+  fmu.free_instance(c);
+}
+
+TEST(Fmu, ParametersAreDeclaredWithStartValuesAndSetAsOverridesBeforeTheRun) {
+  const std::string file = kScenarios + "brake_turn_kb1.4.yaml";
+  Fmu fmu(file, {}, "params");
+  const std::string kb = "parameters.drive.cletrac.brake_factor", mass = "parameters.vehicle.mass_kg";
+  ASSERT_TRUE(fmu.vr.count(kb) && fmu.vr.count(mass));
+  EXPECT_EQ(fmu.causality.at(kb), "parameter");
+  EXPECT_EQ(fmu.variability.at(kb), "fixed");
+  EXPECT_EQ(fmu.start.at(kb), 1.4);  // the resolved scenario's values
+  const auto prep = analysis::prepare_scenario(file);
+  EXPECT_EQ(fmu.start.at(mass), nlohmann::json::parse(prep.inputs_json)["vehicle"]["mass_kg"].get<double>());
+  EXPECT_GE(fmu.vr.at(kb), fmu.first_output + fmu.outputs.size());  // after the outputs
+  // Set before initialisation (brake factor) and in initialisation mode (mass): a native run with the
+  // same --set overrides, to 1e-9 at every 1 ms communication point; the brake locks at the same step.
+  const fmi2ValueReference r_kb = fmu.vr.at(kb), r_mass = fmu.vr.at(mass);
+  const double kb_value = 1.55, mass_value = 0.9 * fmu.start.at(mass);
+  const Comparison r = compare(fmu, file, {"drive.cletrac.brake_factor=1.55", fmt::format("vehicle.mass_kg={}", mass_value)},
+                               1e-3, 3000, [&](fmi2Component c, bool init_mode) {
+                                 if (!init_mode) {
+                                   ASSERT_EQ(fmu.set_real(c, &r_kb, 1, &kb_value), fmi2OK) << g_log.back();
+                                 } else {
+                                   ASSERT_EQ(fmu.set_real(c, &r_mass, 1, &mass_value), fmi2OK) << g_log.back();
+                                   double got = 0;
+                                   ASSERT_EQ(fmu.get_real(c, &r_kb, 1, &got), fmi2OK);
+                                   EXPECT_EQ(got, kb_value);
+                                 }
+                               });
+  EXPECT_LE(r.worst, 1e-9);
+  EXPECT_GE(r.native_mode_step, 0);
+  EXPECT_EQ(r.fmu_mode_step, r.native_mode_step);
+  // ... and they change the run: without them the brake locks at another step.
+  const Comparison plain = compare(fmu, file, {}, 1e-3, 3000);
+  EXPECT_NE(plain.native_mode_step, r.native_mode_step);
+}
+
+TEST(Fmu, ABadParameterIsAnErrorNamingTheFieldAndChangesNothing) {
+  const std::string file = kScenarios + "brake_turn_kb1.4.yaml";
+  Fmu fmu(file, {}, "badparams");
+  auto logged = [](const std::string& what) {
+    for (const auto& m : g_log)
+      if (m.find(what) != std::string::npos) return true;
+    return false;
+  };
+  const fmi2ValueReference kb = fmu.vr.at("parameters.drive.cletrac.brake_factor");
+  fmi2Component c = fmu.make();
+  ASSERT_NE(c, nullptr);
+  g_log.clear();
+  const double below = -1.0, nan = std::nan(""), good = 1.5;
+  EXPECT_EQ(fmu.set_real(c, &kb, 1, &below), fmi2Error);  // valid range of the brake factor: > 0
+  EXPECT_TRUE(logged("field 'drive.cletrac.brake_factor'")) << (g_log.empty() ? "" : g_log.back());
+  // the message is --set's
+  std::string set_message;
+  try {
+    analysis::prepare_scenario(file, {"drive.cletrac.brake_factor=-1"});
+  } catch (const ConfigError& e) {
+    set_message = e.problem();
+  }
+  ASSERT_FALSE(set_message.empty());
+  EXPECT_TRUE(logged(set_message)) << set_message;
+  EXPECT_EQ(fmu.set_real(c, &kb, 1, &nan), fmi2Error);
+  EXPECT_TRUE(logged("'parameters.drive.cletrac.brake_factor': expected a finite value"));
+  double v = 0;
+  ASSERT_EQ(fmu.get_real(c, &kb, 1, &v), fmi2Error);  // no values before initialisation mode
+  ASSERT_EQ(fmu.enter(c), fmi2OK);
+  ASSERT_EQ(fmu.get_real(c, &kb, 1, &v), fmi2OK);
+  EXPECT_EQ(v, 1.4);  // unchanged by the refused values
+  ASSERT_EQ(fmu.exit(c), fmi2OK);
+  g_log.clear();
+  EXPECT_EQ(fmu.set_real(c, &kb, 1, &good), fmi2Error);  // fixed: not once the run has started
+  EXPECT_TRUE(logged("is a fixed parameter"));
+  // after a reset the packaged value is back, and a parameter may be set again
+  ASSERT_EQ(fmu.reset(c), fmi2OK);
+  EXPECT_EQ(fmu.set_real(c, &kb, 1, &good), fmi2OK);
+  ASSERT_EQ(fmu.reset(c), fmi2OK);
+  ASSERT_EQ(fmu.enter(c), fmi2OK);
+  ASSERT_EQ(fmu.get_real(c, &kb, 1, &v), fmi2OK);
+  EXPECT_EQ(v, 1.4);
   fmu.free_instance(c);
 }

@@ -395,7 +395,9 @@ def schema(which, model=None):
             (default: planar, or the model that has the format, e.g. ride for "soil").
 
     Returns:
-        {dotted path: {type, unit, default, range, plausible, doc}}.
+        {dotted path: {type, unit, default, range, plausible, doc, required_by}}; ``required_by`` says
+        which choices make an optional field or group required ("required with contact.model shear_cells
+        or soft_soil"), empty when none do.
     """
     return _native.schema(which, model or "")
 

@@ -245,7 +245,7 @@ void Describer::add(std::string_view name, std::string type, const Spec& spec, s
   rows.push_back({path_.at(name), std::move(type), std::string(spec.unit),
                   spec.required ? std::string("required") : std::move(default_value),
                   numeric ? describe_range(spec) : std::string(), std::string(spec.doc),
-                  numeric ? describe_plausible(spec) : std::string()});
+                  numeric ? describe_plausible(spec) : std::string(), describe_required_by(spec.required_by)});
 }
 void Describer::field(std::string_view name, double& v, const Spec& spec) { add(name, "number", spec, num(v)); }
 void Describer::field(std::string_view name, int& v, const Spec& spec) { add(name, "integer", spec, std::to_string(v)); }
@@ -277,6 +277,75 @@ void Describer::enum_field(std::string_view name, std::string& token, std::span<
   add(name, "one of: " + join_tokens(options), spec, token);
 }
 void Describer::enter(std::string_view name, std::string_view, bool) { path_.push(name); }
+void Describer::group_requirement(std::string_view name, bool, std::string_view doc, std::string_view required_by) {
+  rows.push_back({path_.at(name), "group", "-", "absent", "", std::string(doc), "", describe_required_by(required_by)});
+}
+
+// ---- required_by ----
+namespace {
+// Calls f(path, tokens) for each "PATH=T1|T2" condition of `required_by`.
+template <class F>
+void each_condition(std::string_view required_by, F&& f) {
+  while (!required_by.empty()) {
+    const auto end = required_by.find(';');
+    std::string_view c = required_by.substr(0, end);
+    required_by = end == std::string_view::npos ? std::string_view{} : required_by.substr(end + 1);
+    while (!c.empty() && c.front() == ' ') c.remove_prefix(1);
+    while (!c.empty() && c.back() == ' ') c.remove_suffix(1);
+    const auto eq = c.find('=');
+    if (c.empty() || eq == std::string_view::npos) continue;
+    std::vector<std::string_view> tokens;
+    for (std::string_view t = c.substr(eq + 1); !t.empty();) {
+      const auto bar = t.find('|');
+      tokens.push_back(t.substr(0, bar));
+      t = bar == std::string_view::npos ? std::string_view{} : t.substr(bar + 1);
+    }
+    f(c.substr(0, eq), tokens);
+  }
+}
+}  // namespace
+
+std::string describe_required_by(std::string_view required_by) {
+  std::string out;
+  each_condition(required_by, [&](std::string_view path, const std::vector<std::string_view>& tokens) {
+    out += out.empty() ? "required with " : ", or with ";
+    out += path;
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+      out += i == 0 ? " " : i + 1 == tokens.size() ? " or " : ", ";
+      out += tokens[i];
+    }
+  });
+  return out;
+}
+
+std::pair<std::string, std::string> required_condition(std::string_view required_by,
+                                                       const std::function<std::string(std::string_view)>& choice) {
+  std::pair<std::string, std::string> met;
+  each_condition(required_by, [&](std::string_view path, const std::vector<std::string_view>& tokens) {
+    if (!met.first.empty()) return;
+    const std::string chosen = choice(path);
+    if (std::find(tokens.begin(), tokens.end(), chosen) != tokens.end()) met = {std::string(path), chosen};
+  });
+  return met;
+}
+
+void RequirementChecker::need(std::string_view name, bool missing, const Spec& spec) {
+  if (!missing || spec.required_by.empty()) return;
+  const auto [path, token] = required_condition(spec.required_by, choice_);
+  if (path.empty()) return;
+  throw ConfigError({}, path_.at(name),
+                    fmt::format("not given, but required with {} {}{}{}", path, token, spec.doc.empty() ? "" : ": ",
+                                spec.doc));
+}
+
+void RequirementChecker::group_requirement(std::string_view name, bool present, std::string_view doc,
+                                           std::string_view required_by) {
+  if (present) return;
+  const auto [path, token] = required_condition(required_by, choice_);
+  if (path.empty()) return;
+  throw ConfigError({}, path_.at(name),
+                    fmt::format("missing group, required with {} {}{}{}", path, token, doc.empty() ? "" : ": ", doc));
+}
 
 std::string markdown_table(const std::vector<DocRow>& rows) {
   const auto cell = [](const std::string& text) {  // a '|' would end the cell
@@ -291,7 +360,8 @@ std::string markdown_table(const std::vector<DocRow>& rows) {
       "| parameter | type | unit | default | valid range | plausible range | meaning |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
     out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", r.path, cell(r.type), cell(r.unit),
-                       cell(r.default_value), cell(r.range), cell(r.plausible), cell(r.doc));
+                       cell(r.required_by.empty() ? r.default_value : r.default_value + "; " + r.required_by),
+                       cell(r.range), cell(r.plausible), cell(r.doc));
   return out;
 }
 

@@ -35,6 +35,31 @@ std::pair<T, std::string> load_part(const io::YamlReader& scenario, const io::Do
   return {io::referenced(doc.label, key, [&] { return load_file(path, overrides); }), path};
 }
 
+// The vehicle's fields that the scenario's choices require (Spec::required_by: a shoe width for
+// contact.model shear_cells, the suspension group for load_transfer suspension, ...), checked as the files
+// are read: a ConfigError naming the vehicle file, the field and the choice.
+template <class S>
+void check_vehicle_requirements(const Vehicle& vehicle, const S& scenario, const std::string& vehicle_file) {
+  std::optional<nlohmann::json> json;  // made only when a requirement needs a choice looked up
+  const auto choice = [&](std::string_view path) -> std::string {
+    if (!json) json = io::to_json(scenario);
+    const nlohmann::json* at = &*json;
+    for (std::string_view rest = path; !rest.empty();) {
+      const auto dot = rest.find('.');
+      const std::string key(rest.substr(0, dot));
+      if (!at->is_object() || !at->contains(key)) return {};
+      at = &(*at)[key];
+      rest = dot == std::string_view::npos ? std::string_view{} : rest.substr(dot + 1);
+    }
+    return at->is_string() ? at->get<std::string>() : std::string();
+  };
+  try {
+    schema::check_required(vehicle, "vehicle", choice);
+  } catch (const ConfigError& e) {
+    throw e.with_file(vehicle_file);
+  }
+}
+
 // What determines the stationary calibration of a run: vehicle, terrain and the scenario without the
 // fields that only the run uses (a field added to Scenario is in the key unless listed here).
 std::string calibration_key(const PreparedRun& r) {
@@ -73,6 +98,7 @@ PreparedRun prepare_run(const io::Document& doc, const std::vector<std::string>&
       load_part<Vehicle>(reader, doc, "vehicle", s.vehicle_file, veh, [](const std::string& f, const auto& o) { return load_vehicle(f, o); });
   std::tie(r.terrain, terrain_file) =
       load_part<Terrain>(reader, doc, "terrain", s.terrain_file, ter, [](const std::string& f, const auto& o) { return load_terrain(f, o); });
+  check_vehicle_requirements(r.vehicle, s, vehicle_file);
   std::string soil_file;
   const bool soil_inline = s.soil_file.empty() && reader.inline_mapping("soil").has_value();
   if (!s.soil_file.empty() || soil_inline) {
@@ -186,6 +212,7 @@ std::shared_ptr<const contact::ContactModel> load_contact_element(const io::Docu
                                                        [](const std::string& f, const auto& o) { return load_vehicle(f, o); });
   std::tie(terrain, terrain_file) = load_part<Terrain>(reader, doc, "terrain", spec.terrain_file, {},
                                                        [](const std::string& f, const auto& o) { return load_terrain(f, o); });
+  check_vehicle_requirements(vehicle, spec, vehicle_file);
   analysis::ContactGround ground{terrain, std::nullopt};
   std::string soil_file;
   if (!spec.soil_file.empty() || reader.inline_mapping("soil")) {

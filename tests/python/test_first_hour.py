@@ -230,19 +230,43 @@ def test_results_have_attributes_and_dataframes(brake_turn, examples):
 
 # ---------------------------------------------------------------- 8. schema honesty
 
-def test_shoe_width_doc_names_the_model_that_needs_it():
+def test_schema_says_which_choices_require_a_field_or_group(cli):
     s = trackdyn.schema("vehicle")
-    doc = s["track.shoe_width_m"]["doc"]
-    assert "informative" not in doc and "required" in doc and "shear_cells" in doc
+    assert "informative" not in s["track.shoe_width_m"]["doc"]
+    assert s["track.shoe_width_m"]["required_by"] == "required with contact.model shear_cells or soft_soil"
+    assert s["track.running_gear"]["type"] == "group"
+    assert s["track.running_gear"]["required_by"] == "required with contact.model shear_cells or soft_soil"
+    assert s["suspension"]["required_by"] == "required with load_transfer suspension"
+    assert s["yaw_radius_of_gyration_m"]["required_by"] == "required with model planar"
+    assert s["mass_kg"]["required_by"] == ""
+    p = subprocess.run([cli, "schema", "vehicle"], capture_output=True, text=True)
+    row = next(x for x in p.stdout.splitlines() if x.startswith("| `track.shoe_width_m`"))
+    assert "required with contact.model shear_cells or soft_soil" in row
+    assert any(x.startswith("| `suspension` | group |") and "load_transfer suspension" in x for x in p.stdout.splitlines())
 
 
-def test_shoe_width_is_required_by_shear_cells_only_and_the_message_names_it(examples):
+@pytest.mark.parametrize("model", ["shear_cells", "soft_soil"])
+def test_shoe_width_and_running_gear_are_required_by_the_shoe_models_naming_the_model(examples, model):
     m113 = examples / "scenarios/m113_steady_turn.yaml"  # contact: shear_cells
-    with pytest.raises(trackdyn.ConfigError, match=r"shoe_width_m.*required by contact model shear_cells"):
-        trackdyn.load_scenario(m113, {"vehicle.track.shoe_width_m": 0})
-    # the other contact models do not use it: no error for them
+    ov = {"contact.model": model, "soil": "../soils/lete_sand.yaml"} if model == "soft_soil" else {}
+    with pytest.raises(trackdyn.ConfigError,
+                       match=rf"m113.yaml: field 'vehicle.track.shoe_width_m': not given, but required with contact.model {model}"):
+        trackdyn.load_scenario(m113, {**ov, "vehicle.track.shoe_width_m": 0})
+    with pytest.raises(trackdyn.ConfigError) as e:  # the CVR(T) file has no running gear
+        trackdyn.load_scenario(m113, {**ov, "vehicle": "../vehicles/cvrt.yaml", "vehicle.track.shoe_width_m": 0.4})
+    assert "vehicle.track.running_gear" in str(e.value) and f"required with contact.model {model}" in str(e.value)
+    # the other contact models do not use them: no error for them
     r = trackdyn.load_scenario(m113, {"vehicle.track.shoe_width_m": 0, "contact.model": "track_module"})
     assert r["vehicle"]["track"]["shoe_width_m"] == 0.0
+
+
+def test_the_suspension_group_is_required_by_load_transfer_suspension(examples, brake_turn):
+    with pytest.raises(trackdyn.ConfigError,
+                       match=r"field 'vehicle.suspension': missing group, required with load_transfer suspension"):
+        trackdyn.load_scenario(examples / "scenarios/m113_steady_turn.yaml", {"load_transfer": "suspension"})
+    assert trackdyn.load_scenario(brake_turn, {"load_transfer": "suspension"})["vehicle"]["suspension"]  # it has one
+    with pytest.raises(trackdyn.ConfigError, match=r"yaw_radius_of_gyration_m': not given, but required with model planar"):
+        trackdyn.load_scenario(brake_turn, {"vehicle.yaw_radius_of_gyration_m": 0})
 
 
 # ---------------------------------------------------------------- 6. labels that do not lie

@@ -29,6 +29,7 @@ class Validator;
 class Setter;
 class Describer;
 class KeyWriter;
+class RequirementChecker;
 
 // A schema'd struct behind a type-erased handle, for parameter groups chosen at run time from a
 // registry (the contact model's own parameters, ...). Made by io::make_block<T>() (io/param_block.hpp).
@@ -42,6 +43,7 @@ class ParamBlock {
   virtual void accept(io::YamlReader& a) = 0;
   virtual void accept(io::JsonWriter& a) = 0;
   virtual void accept(KeyWriter& a) = 0;
+  virtual void accept(RequirementChecker& a) = 0;
   virtual void check() const = 0;  // the struct's cross-field check, if it has one
 };
 
@@ -98,7 +100,19 @@ struct Spec {
   // A text field naming a file that may instead hold that file's fields inline (a mapping): readers
   // leave the text empty and the loader reads the mapping (io::YamlReader::inline_mapping).
   bool or_mapping = false;
+  // The choices elsewhere (in the file that uses this struct, e.g. a scenario) that make this optional
+  // field required: "PATH=TOKEN|TOKEN" conditions joined by "; ", e.g. "contact.model=shear_cells|soft_soil".
+  // Not given means 0 (with zero_is_unset), an empty text or an absent value. Shown by the docs tables
+  // ("required with contact.model shear_cells or soft_soil") and checked by check_required().
+  std::string_view required_by = {};
 };
+
+// "required with contact.model shear_cells or soft_soil, or with load_transfer suspension" ("" if none).
+std::string describe_required_by(std::string_view required_by);
+// The condition of `required_by` that `choice` (the token chosen at a dotted path, "" if none) meets:
+// {path, token}, or empty strings when none is met.
+std::pair<std::string, std::string> required_condition(std::string_view required_by,
+                                                       const std::function<std::string(std::string_view)>& choice);
 
 // A value that is valid but implausible (outside Spec::plausible_min/max), or another non-fatal remark.
 struct Warning {
@@ -250,9 +264,13 @@ class ArchiveBase {
     }
   }
 
+  // `required_by`: as Spec::required_by, the choices that make the group required.
   template <class T>
-  void optional_group(std::string_view name, std::optional<T>& sub, std::string_view doc = {}) {
-    if (!self().has_group(name, sub.has_value())) return;
+  void optional_group(std::string_view name, std::optional<T>& sub, std::string_view doc = {},
+                      std::string_view required_by = {}) {
+    const bool present = self().has_group(name, sub.has_value());
+    if (!required_by.empty()) self().group_requirement(name, present, doc, required_by);
+    if (!present) return;
     if (!sub) sub.emplace();
     group(name, *sub, doc);
   }
@@ -288,6 +306,7 @@ class ArchiveBase {
     sub.check(Context(self().path().current()));
   }
   void fields_done() {}
+  void group_requirement(std::string_view, bool, std::string_view, std::string_view) {}
   void poly_check(const ParamBlock& b) {
     try {
       b.check();
@@ -490,6 +509,7 @@ void append_key(const T& value, KeyWriter& w) {
 struct DocRow {
   std::string path, type, unit, default_value, range, doc;
   std::string plausible = {};  // plausible range (warning outside), empty when none
+  std::string required_by = {};  // describe_required_by(Spec::required_by): when an optional field is required
 };
 
 class Describer : public ArchiveBase<Describer> {
@@ -516,12 +536,54 @@ class Describer : public ArchiveBase<Describer> {
   template <class T>
   void check_group(const T&) {}  // describing never validates
   void poly_check(const ParamBlock&) {}
+  // An optional group that some choices make required gets a row of its own.
+  void group_requirement(std::string_view name, bool, std::string_view doc, std::string_view required_by);
   std::vector<DocRow> rows;
 
  private:
   void add(std::string_view name, std::string type, const Spec& spec, std::string default_value);
   PathStack path_;
 };
+
+// Checks Spec::required_by (and optional groups' required_by) of an in-memory struct: an optional field
+// or group that the choices made elsewhere require must be given. `choice(path)` is the token chosen at
+// a dotted path of the using file ("" if none). The first one missing is a ConfigError naming its path
+// and the choice that requires it.
+class RequirementChecker : public ArchiveBase<RequirementChecker> {
+ public:
+  explicit RequirementChecker(std::function<std::string(std::string_view)> choice) : choice_(std::move(choice)) {}
+  void field(std::string_view name, double& v, const Spec& spec) { need(name, v == 0.0 || std::isnan(v), spec); }
+  void field(std::string_view name, int& v, const Spec& spec) { need(name, v == 0, spec); }
+  void field(std::string_view, bool&, const Spec&) {}
+  void field(std::string_view name, std::string& v, const Spec& spec) { need(name, v.empty(), spec); }
+  void field(std::string_view name, std::vector<double>& v, const Spec& spec) { need(name, v.empty(), spec); }
+  void field(std::string_view name, std::vector<std::string>& v, const Spec& spec) { need(name, v.empty(), spec); }
+  void field(std::string_view name, std::optional<double>& v, const Spec& spec) { need(name, !v, spec); }
+  void enum_field(std::string_view, std::string&, std::span<const std::string_view>, const Spec&) {}
+  void enter(std::string_view name, std::string_view, bool) { path_.push(name); }
+  void leave() { path_.pop(); }
+  bool has_group(std::string_view, bool present) const { return present; }
+  const PathStack& path() const { return path_; }
+  template <class T>
+  void check_group(const T&) {}
+  void poly_check(const ParamBlock&) {}
+  void group_requirement(std::string_view name, bool present, std::string_view doc, std::string_view required_by);
+
+ private:
+  void need(std::string_view name, bool missing, const Spec& spec);
+  std::function<std::string(std::string_view)> choice_;
+  PathStack path_;
+};
+
+// RequirementChecker over `value`, its paths under `prefix` (e.g. "vehicle").
+template <class T>
+void check_required(const T& value, const std::string& prefix,
+                    const std::function<std::string(std::string_view)>& choice) {
+  T copy = value;
+  RequirementChecker c(choice);
+  if (!prefix.empty()) c.enter(prefix, {}, true);
+  copy.visit(c);
+}
 
 template <class T>
 void validate(const T& value) {

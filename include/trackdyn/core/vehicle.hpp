@@ -57,6 +57,10 @@ struct RunningGear {
   }
 };
 
+// The contact models that lay shoes on the ground (a contact patch of cells): they need the shoe width
+// and the running gear (Spec::required_by; the scenario's contact.model).
+inline constexpr std::string_view kShoeContactModels = "contact.model=shear_cells|soft_soil";
+
 struct Track {
   double contact_length_m = std::nan("");   // 2L
   double gauge_m = std::nan("");            // distance between track centre-lines, 2C
@@ -75,13 +79,14 @@ struct Track {
             {.unit = "m", .doc = "distance between the track centre-lines (2C)", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.3, .plausible_max = 6.0});
     v.field("sprocket_radius_m", sprocket_radius_m,
             {.unit = "m", .doc = "sprocket pitch radius (torque = track force x radius)", .min = 0.0, .min_open = true, .required = true, .plausible_min = 0.05, .plausible_max = 1.5});
-    v.field("shoe_width_m", shoe_width_m, {.unit = "m", .doc = "track shoe width, the contact-patch width: required (> 0) by contact model shear_cells; unused by track_module and bristle", .min = 0.0, .max = 1e3, .plausible_min = 0.05, .plausible_max = 2.0, .zero_is_unset = true});
+    v.field("shoe_width_m", shoe_width_m, {.unit = "m", .doc = "track shoe width, the contact-patch width (0 = not given; unused by track_module and bristle)", .min = 0.0, .max = 1e3, .plausible_min = 0.05, .plausible_max = 2.0, .zero_is_unset = true, .required_by = kShoeContactModels});
     v.field("front_track_angle_deg", front_track_angle_deg,
             {.unit = "deg", .doc = "angle between ground and the free track span at the front", .min = 0.0, .max = 90.0, .max_open = true, .plausible_max = 60.0});
     v.field("rear_track_angle_deg", rear_track_angle_deg,
             {.unit = "deg", .doc = "angle between ground and the free track span at the rear", .min = 0.0, .max = 90.0, .max_open = true, .plausible_max = 60.0});
     v.group("road_wheels", road_wheels);
-    v.optional_group("running_gear", running_gear, "sprocket position, shoe pitch, pretension: required by contact model shear_cells (with shoe_width_m > 0); unused by the other models");
+    v.optional_group("running_gear", running_gear, "sprocket position, shoe pitch, pretension (unused by track_module and bristle)",
+                     kShoeContactModels);
   }
   void check(const schema::Context& ctx) const;
   void check_positions(const schema::Context& ctx) const;
@@ -149,7 +154,7 @@ struct Vehicle {
     v.field("source", source, {.doc = "provenance of the data (cite, or mark values as assumed)"});
     v.field("mass_kg", mass_kg, {.unit = "kg", .doc = "vehicle mass (the largest tracked machines, bucket-wheel excavators, weigh about 1.4e7 kg)", .min = 0.0, .max = 1e8, .min_open = true, .required = true, .plausible_min = 100.0, .plausible_max = 2e5});
     v.field("yaw_radius_of_gyration_m", yaw_radius_of_gyration_m,
-            {.unit = "m", .doc = "radius of gyration about the vertical axis through the CoG (0 = not given)", .min = 0.0, .max = 1e3, .plausible_min = 0.1, .plausible_max = 10.0, .zero_is_unset = true});
+            {.unit = "m", .doc = "radius of gyration about the vertical axis through the CoG (0 = not given; the steady-state analysis does not use it)", .min = 0.0, .max = 1e3, .plausible_min = 0.1, .plausible_max = 10.0, .zero_is_unset = true, .required_by = "model=planar"});
     v.field("ground_clearance_m", ground_clearance_m,
             {.unit = "m", .doc = "height of the hull's belly above the ground; on soft soil (contact: soft_soil) a rut "
                                  "deeper than this leaves the vehicle immobilised (absent: not checked)",
@@ -157,7 +162,8 @@ struct Vehicle {
     v.group("cog", cog, "centre of gravity");
     v.group("track", track, "one track (both tracks are alike)");
     v.group("driveline", driveline, "driveline and steering transmission");
-    v.optional_group("suspension", suspension, "hull-track spring-dampers (transient load_transfer: suspension)");
+    v.optional_group("suspension", suspension, "hull-track spring-dampers (transient load_transfer: suspension)",
+                     "load_transfer=suspension");
   }
   void check(const schema::Context& ctx) const;
 

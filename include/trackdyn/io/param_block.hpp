@@ -23,6 +23,7 @@ class Block final : public schema::ParamBlock {
   void accept(YamlReader& a) override;
   void accept(JsonWriter& a) override;
   void accept(schema::KeyWriter& a) override { value.visit(a); }
+  void accept(schema::RequirementChecker& a) override { value.visit(a); }
   void check() const override {
     if constexpr (schema::HasCheck<T>) value.check(schema::Context({}));
   }
