@@ -20,3 +20,5 @@ trackdyn_fuzz_target(fuzz_soft_soil fuzz_soft_soil.cpp)
 # The dictionary generator is an ordinary program (no fuzzer main).
 add_executable(fuzz_gen_dict gen_dict.cpp)
 target_link_libraries(fuzz_gen_dict PRIVATE trackdyn)
+trackdyn_fuzz_target(fuzz_scenario_run fuzz_scenario_run.cpp)
+target_compile_definitions(fuzz_scenario_run PRIVATE TRACKDYN_FUZZ_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios")

@@ -11,7 +11,7 @@ bd="$here/build-fuzz"
 cxx="$(command -v clang++-14 || command -v clang++)"
 cmake -S "$here" -B "$bd" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" \
   -DTRACKDYN_FUZZ=ON -DTRACKDYN_BUILD_TESTS=OFF -DTRACKDYN_BUILD_BENCH=OFF -DTRACKDYN_BUILD_PYTHON=OFF >/dev/null
-targets=(fuzz_yaml_vehicle fuzz_yaml_terrain fuzz_yaml_scenario fuzz_track_module fuzz_steady fuzz_soft_soil)
+targets=(fuzz_yaml_vehicle fuzz_yaml_terrain fuzz_yaml_scenario fuzz_track_module fuzz_steady fuzz_soft_soil fuzz_scenario_run)
 if ! ninja -C "$bd" -j"$jobs" fuzz_gen_dict "${targets[@]}" >"$bd/build.log" 2>&1; then
   grep -E "error|FAILED" -A5 "$bd/build.log" | head -40; echo "fuzz: build failed ($bd/build.log)"; exit 1
 fi
@@ -24,6 +24,7 @@ for t in "${targets[@]}"; do
     fuzz_yaml_vehicle) seeds=("$here/examples/vehicles" "$here/tests/data") ;;
     fuzz_yaml_terrain) seeds=("$here/examples/terrain") ;;
     fuzz_yaml_scenario) seeds=("$here/examples/scenarios" "$here/examples/drives") ;;
+    fuzz_scenario_run) seeds=("$here/examples/scenarios") ;;
   esac
   work="$bd/corpus/$t"; mkdir -p "$work"   # new inputs go here, never into examples/
   log="$bd/$t.log"
