@@ -10,34 +10,20 @@
 #include "trackdyn/driveline/prescribed.hpp"
 #include "trackdyn/models/planar/simulation.hpp"
 #include "trackdyn/io/files.hpp"
+#include "bench_common.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::contact;
 
 namespace {
 
-Vehicle m113() { return load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/m113.yaml"); }
-Terrain ground() { return load_terrain(TRACKDYN_EXAMPLES_DIR "/terrain/m113_hard_ground.yaml"); }
+using bench::belts;
+using bench::m113;
+using bench::step;
 
 dynamics::PlanarVehicle planar(const Vehicle& v, const ShearCellsParams& p, dynamics::LoadTransfer lt) {
   const dynamics::ContactFactory f = [&v, p](const TrackModuleParams& g) { return make_shear_cells_contact(g, v, p); };
-  return dynamics::make_planar_vehicle(v, ground(), {}, lt, FrictionLaw::LinearSaturated, 0.01, {}, f);
-}
-
-driveline::Schedule step(double before, double after, double t0) {
-  driveline::Schedule s;
-  s.type = driveline::ScheduleType::Step;
-  s.t0_s = t0;
-  s.before = before;
-  s.after = after;
-  return s;
-}
-
-driveline::PrescribedSpeedsDrive belts(driveline::Schedule l, driveline::Schedule r) {
-  driveline::PrescribedSpeedsParams p;
-  p.left_belt_speed_mps = std::move(l);
-  p.right_belt_speed_mps = std::move(r);
-  return driveline::PrescribedSpeedsDrive(p, 0.249);
+  return dynamics::make_planar_vehicle(v, bench::m113_ground(), {}, lt, FrictionLaw::LinearSaturated, 0.01, {}, f);
 }
 
 }  // namespace
@@ -48,7 +34,7 @@ static void BM_ShearCellsEvaluate(benchmark::State& state) {
   ShearCellsParams p;
   p.cells_along = static_cast<int>(state.range(0));
   p.cells_across = 2;
-  const auto c = make_shear_cells_contact(make_track_module_params(v, ground()), v, p);
+  const auto c = make_shear_cells_contact(make_track_module_params(v, bench::m113_ground()), v, p);
   std::vector<double> x(c->state_size(), 0.2), dx(c->state_size());
   const TrackKinematics k{3.0, 0.1, 0.4, 3.2};
   const TrackLoad load{55000.0, 0.05, 2000.0};

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "trackdyn/contact/soft_soil.hpp"
@@ -13,14 +14,16 @@
 #include "trackdyn/scenarios/files.hpp"
 #include "trackdyn/solver/simulator.hpp"
 #include "trackdyn/terrain/rut_grid.hpp"
+#include "bench_common.hpp"
 
 using namespace trackdyn;
 using namespace trackdyn::contact;
 
 namespace {
 
-Vehicle m113() { return load_vehicle(TRACKDYN_EXAMPLES_DIR "/vehicles/m113.yaml"); }
-Terrain ground() { return load_terrain(TRACKDYN_EXAMPLES_DIR "/terrain/m113_hard_ground.yaml"); }
+using bench::m113;
+using bench::step;
+
 soft::Soil soil() { return soft::load_soil(TRACKDYN_EXAMPLES_DIR "/soils/sandy_loam.yaml"); }
 
 dynamics::PlanarVehicle planar(const Vehicle& v, const SoftSoilParams& p) {
@@ -28,24 +31,12 @@ dynamics::PlanarVehicle planar(const Vehicle& v, const SoftSoilParams& p) {
   const dynamics::ContactFactory f = [&v, p, s](const TrackModuleParams& g) {
     return make_soft_soil_contact(g, v, s, 9.81, p);
   };
-  return dynamics::make_planar_vehicle(v, ground(), {}, dynamics::LoadTransfer::QuasiStatic,
+  return dynamics::make_planar_vehicle(v, bench::m113_ground(), {}, dynamics::LoadTransfer::QuasiStatic,
                                        FrictionLaw::LinearSaturated, 0.01, {}, f);
 }
 
-driveline::Schedule step(double before, double after, double t0) {
-  driveline::Schedule s;
-  s.type = driveline::ScheduleType::Step;
-  s.t0_s = t0;
-  s.before = before;
-  s.after = after;
-  return s;
-}
-
 std::shared_ptr<const driveline::DriveModel> belts(driveline::Schedule l, driveline::Schedule r) {
-  driveline::PrescribedSpeedsParams p;
-  p.left_belt_speed_mps = std::move(l);
-  p.right_belt_speed_mps = std::move(r);
-  return std::make_shared<const driveline::PrescribedSpeedsDrive>(p, 0.249);
+  return std::make_shared<const driveline::PrescribedSpeedsDrive>(bench::belts(std::move(l), std::move(r)));
 }
 
 struct RunFigures {
@@ -124,12 +115,14 @@ static void BM_SoftSoilEvaluate(benchmark::State& state) {
   const Vehicle v = m113();
   SoftSoilParams p;
   p.cells_along = static_cast<int>(state.range(0));
-  const auto c = make_soft_soil_contact(make_track_module_params(v, ground()), v, soil(), 9.81, p);
+  const auto c = make_soft_soil_contact(make_track_module_params(v, bench::m113_ground()), v, soil(), 9.81, p);
   std::vector<double> x(c->state_size(), 0.1), dx(x.size());
   soft::RutGrid ruts;
   TrackKinematics k{3.0, 0.1, 0.2, 3.2, 0.0, 0.0, 0.0, &ruts};
   const TrackLoad load{55000.0, 0.05, 0.0};
-  c->press(k, load, x, 0.01, ruts);
+  const ContactModel::TrackStep track{k, load, x};
+  std::string verdict;
+  c->after_step({&track, 1}, 0.01, ruts, {&verdict, 1});
   k.vx_mps = 2.9;
   for (auto _ : state) {
     auto f = c->evaluate(k, load, x, dx);

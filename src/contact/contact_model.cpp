@@ -22,6 +22,14 @@ bool ContactModel::prepare(const TrackKinematics&, std::span<const double>, std:
   return false;
 }
 
+TrackForces ContactModel::evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
+                                   std::span<double> dxdt, WheelForce* wheels) const {
+  LoadFreePart part;
+  if (!prepare(k, x, dxdt, part))
+    throw ConfigError({}, "contact", std::string(name()) + ": implements neither evaluate() nor prepare()");
+  return evaluate_prepared(k, load, part, wheels);
+}
+
 TrackForces ContactModel::evaluate_prepared(const TrackKinematics&, const TrackLoad&, const LoadFreePart&,
                                             WheelForce*) const {
   throw ConfigError({}, "contact", std::string(name()) + ": evaluate_prepared() without prepare()");

@@ -342,13 +342,6 @@ bool ShearCellsContact::prepare(const TrackKinematics& k, std::span<const double
   return true;
 }
 
-TrackForces ShearCellsContact::evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
-                                        std::span<double> dxdt, WheelForce* wheels) const {
-  LoadFreePart part;
-  prepare(k, x, dxdt, part);
-  return evaluate_prepared(k, load, part, wheels);
-}
-
 TrackForces ShearCellsContact::evaluate_prepared(const TrackKinematics& k, const TrackLoad& load,
                                                  const LoadFreePart& part, WheelForce* wheels) const {
   const std::size_t n = geom_.wheel_x_m.size();
@@ -489,6 +482,12 @@ ShearCellsLayout cell_layout(const Vehicle& vehicle, std::string_view model) {
                       fmt::format("required by contact model {}: the track's running_gear group (sprocket, "
                                   "shoe_pitch_m, pretension_N; trackdyn schema vehicle), and track.shoe_width_m > 0",
                                   model));
+  if (!(t.shoe_width_m > 0.0) || !std::isfinite(t.shoe_width_m))
+    throw ConfigError({}, "vehicle.track.shoe_width_m",
+                      fmt::format("required by contact model {} (the width of its contact patch{}): expected a shoe "
+                                  "width > 0 m, got {:g}{}",
+                                  model, model == "soft_soil" ? ", the soil's plate width b" : "", t.shoe_width_m,
+                                  t.shoe_width_m == 0.0 ? " (not given)" : ""));
   ShearCellsLayout layout;
   layout.shoe_pitch_m = t.running_gear->shoe_pitch_m;
   layout.shoe_width_m = t.shoe_width_m;

@@ -41,6 +41,11 @@ ShearCellsContact make_cells(const TrackModuleParams& g, const ShearCellsLayout&
   } catch (const ConfigError& e) {
     if (e.field() == "shear_modulus_m") throw ConfigError(e.file(), "soil.shear_deformation_modulus_m", e.problem());
     if (e.field() == "damping_ratio") throw ConfigError(e.file(), "damping_ratio", e.problem());
+    if (e.field() == "shoe_width_m")  // the cells' message names shear_cells: name the model in use
+      throw ConfigError(e.file(), "shoe_width_m",
+                        fmt::format("required by contact model soft_soil (the width of its contact patch, the soil's "
+                                    "plate width b): expected a shoe width > 0 m, got {:g}",
+                                    layout.shoe_width_m));
     throw;
   }
 }
@@ -281,11 +286,26 @@ bool SoftSoilContact::prepare(const TrackKinematics& k, std::span<const double> 
   return true;
 }
 
-TrackForces SoftSoilContact::evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
-                                      std::span<double> dxdt, WheelForce* wheels) const {
-  LoadFreePart part;
-  prepare(k, x, dxdt, part);
-  return evaluate_prepared(k, load, part, wheels);
+SoftSoilContact::Solved SoftSoilContact::solve(const TrackKinematics& k, const TrackLoad& load, const LoadFreePart& part,
+                                               double* N, double* z) const {
+  const std::size_t n = geom_.wheel_x_m.size();
+  double fx = 0.0, fy = 0.0, m = 0.0, tension = 0.0;
+  const LoadStatus status = shear_.solve_wheel_loads(load, std::span<double>(N, n), tension, [&] {
+    shear_forces(part.data.data(), N, fx, fy, m);
+    return fx;
+  });
+  const double* prep = part.data.data() + 3 * n;
+  Solved out;
+  out.soil = prep[0] < 0.0 ? soil_state(k, N, z) : soil_from(k, N, prep, z);
+  TrackForces& f = out.forces;
+  f.longitudinal_N = fx;
+  f.lateral_N = fy + out.soil.bulldozing_y_N;
+  f.moment_Nm = m + out.soil.moment_Nm;
+  f.motion_resistance_N = out.soil.resistance_x_N;
+  f.drive_torque_Nm = fx * geom_.drive_wheel_radius_m;
+  f.load_status = status;
+  set_spin_pole(k, f);
+  return out;
 }
 
 TrackForces SoftSoilContact::evaluate_prepared(const TrackKinematics& k, const TrackLoad& load,
@@ -293,21 +313,7 @@ TrackForces SoftSoilContact::evaluate_prepared(const TrackKinematics& k, const T
   const std::size_t n = geom_.wheel_x_m.size();
   std::array<double, kMaxRoadWheels> Nb;  // NOLINT: written before any read (wheel loads)
   double* N = Nb.data();
-  double fx = 0.0, fy = 0.0, m = 0.0, tension = 0.0;
-  const LoadStatus status = shear_.solve_wheel_loads(load, std::span<double>(N, n), tension, [&] {
-    shear_forces(part.data.data(), N, fx, fy, m);
-    return fx;
-  });
-  const double* prep = part.data.data() + 3 * n;
-  const SoilState soil = prep[0] < 0.0 ? soil_state(k, N) : soil_from(k, N, prep, nullptr);
-  TrackForces f;
-  f.longitudinal_N = fx;
-  f.lateral_N = fy + soil.bulldozing_y_N;
-  f.moment_Nm = m + soil.moment_Nm;
-  f.motion_resistance_N = soil.resistance_x_N;
-  f.drive_torque_Nm = fx * geom_.drive_wheel_radius_m;
-  f.load_status = status;
-  set_spin_pole(k, f);
+  const TrackForces f = solve(k, load, part, N, nullptr).forces;
   if (wheels) {
     const double* sx = part.data.data();
     const double* sy = sx + n;
@@ -322,26 +328,23 @@ TrackForces SoftSoilContact::evaluate_prepared(const TrackKinematics& k, const T
   return f;
 }
 
-void SoftSoilContact::wheel_loads_at(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
-                                     double* N) const {
+SoftSoilContact::Ground SoftSoilContact::ground(const TrackKinematics& k, const TrackLoad& load,
+                                                std::span<const double> x, bool with_sinkage) const {
   std::vector<double> dx(x.size());
   LoadFreePart part;
-  shear_.prepare(k, x, dx, part);
-  const std::size_t n = geom_.wheel_x_m.size();
-  double fx = 0.0, fy = 0.0, m = 0.0, tension = 0.0;
-  shear_.solve_wheel_loads(load, std::span<double>(N, n), tension, [&] {
-    shear_forces(part.data.data(), N, fx, fy, m);
-    return fx;
-  });
+  prepare(k, x, dx, part);
+  Ground g{std::vector<double>(geom_.wheel_x_m.size(), 0.0), std::vector<double>(with_sinkage ? nx_ * ny_ : 0, 0.0), {}};
+  g.solved = solve(k, load, part, g.N.data(), with_sinkage ? g.z.data() : nullptr);
+  return g;
 }
 
-void SoftSoilContact::press(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x, double dt_s,
-                            soft::RutGrid& ruts) const {
+// The ground the track left during the step: per row of cells, with the row's deepest sinkage (at the
+// memory before this press), the strip its trailing end left (at least one grid spacing long) and the
+// ground under the trailing cell itself.
+void SoftSoilContact::press_ground(const TrackKinematics& k, const Ground& g, double dt_s, soft::RutGrid& ruts) const {
   const std::size_t nx = nx_, ny = ny_, nw = geom_.wheel_x_m.size();
-  std::vector<double> N(nw), z(nx * ny);
-  wheel_loads_at(k, load, x, N.data());
-  // Sinkage per cell at the memory before this press.
-  soil_state(k, N.data(), z.data());
+  const double* N = g.N.data();
+  const double* z = g.z.data();
   const double cs = std::cos(k.heading_rad), sn = std::sin(k.heading_rad);
   const double dx = shear_.cell_length_m(), dy = shear_.cell_width_m(), h = ruts.spacing_m();
   const double half = 0.5 * geom_.contact_length_m;
@@ -353,8 +356,6 @@ void SoftSoilContact::press(const TrackKinematics& k, const TrackLoad& load, std
     double z_row = 0.0;
     for (std::size_t ix = 0; ix < nx; ++ix) z_row = std::max(z_row, z[iy * nx + ix]);
     if (!(z_row > 0.0)) continue;
-    // The strip the row's trailing end left during the step (at least one grid spacing long), and the
-    // ground under the trailing cell itself.
     const double strip = std::min(std::abs(v_row) * std::max(dt_s, 0.0) + h, geom_.contact_length_m);
     const double sign = v_row >= 0.0 ? -1.0 : 1.0;  // trailing end: the rear when moving forward
     const double x_mid = sign * (half - 0.5 * dx) + sign * 0.5 * strip;
@@ -364,14 +365,36 @@ void SoftSoilContact::press(const TrackKinematics& k, const TrackLoad& load, std
   }
 }
 
+void SoftSoilContact::press(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x, double dt_s,
+                            soft::RutGrid& ruts) const {
+  press_ground(k, ground(k, load, x, true), dt_s, ruts);
+}
+
+std::string SoftSoilContact::verdict(const SoilState& s) const {
+  const double clearance = setup_.ground_clearance_m;
+  if (!std::isfinite(clearance) || s.sinkage_max_m <= clearance) return {};
+  return fmt::format("the track sank {:.3f} m into {}, deeper than the ground clearance {:.3f} m: the hull's belly "
+                     "rests on the ground and the vehicle is immobilised (bogged down)",
+                     s.sinkage_max_m, setup_.soil.name.empty() ? std::string("the soil") : setup_.soil.name, clearance);
+}
+
+void SoftSoilContact::after_step(std::span<const TrackStep> tracks, double dt_s, soft::RutGrid& ruts,
+                                 std::span<std::string> verdicts) const {
+  // Every track's sinkage on the memory the step saw first (the verdicts), then the presses.
+  std::vector<Ground> g;
+  g.reserve(tracks.size());
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    g.push_back(ground(tracks[i].k, tracks[i].load, tracks[i].x, true));
+    if (i < verdicts.size()) verdicts[i] = verdict(g.back().solved.soil);
+  }
+  for (std::size_t i = 0; i < tracks.size(); ++i) press_ground(tracks[i].k, g[i], dt_s, ruts);
+}
+
 void SoftSoilContact::diagnostics(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
                                   std::span<double> out) const {
-  const std::size_t nw = geom_.wheel_x_m.size();
-  std::vector<double> N(nw);
-  wheel_loads_at(k, load, x, N.data());
-  const SoilState s = soil_state(k, N.data());
-  std::vector<double> dx(x.size());
-  const TrackForces f = evaluate(k, load, x, dx);
+  const Ground g = ground(k, load, x, false);
+  const SoilState& s = g.solved.soil;
+  const TrackForces& f = g.solved.forces;
   const double vt = k.belt_speed_mps, vx = k.vx_mps;
   const double ref = std::max(std::abs(vt), std::abs(vx));
   const double slip = ref > 1e-9 ? (vt - vx) / ref : 0.0;
@@ -380,24 +403,9 @@ void SoftSoilContact::diagnostics(const TrackKinematics& k, const TrackLoad& loa
   std::copy(std::begin(vals), std::end(vals), out.begin());
 }
 
-std::string SoftSoilContact::immobilised(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x) const {
-  const double clearance = setup_.ground_clearance_m;
-  if (!std::isfinite(clearance)) return {};
-  std::vector<double> N(geom_.wheel_x_m.size());
-  wheel_loads_at(k, load, x, N.data());
-  const SoilState s = soil_state(k, N.data());
-  if (s.sinkage_max_m <= clearance) return {};
-  return fmt::format("the track sank {:.3f} m into {}, deeper than the ground clearance {:.3f} m: the hull's belly "
-                     "rests on the ground and the vehicle is immobilised (bogged down)",
-                     s.sinkage_max_m, setup_.soil.name.empty() ? std::string("the soil") : setup_.soil.name, clearance);
-}
-
 std::shared_ptr<const ContactModel> make_soft_soil_contact(const TrackModuleParams& geometry, const Vehicle& vehicle,
                                                            const soft::Soil& soil, double gravity_mps2,
                                                            const SoftSoilParams& params) {
-  if (!(vehicle.track.shoe_width_m > 0.0))
-    throw ConfigError({}, "vehicle.track.shoe_width_m",
-                      "the soft_soil contact model needs the shoe width (the soil's plate width b), > 0 m");
   const ShearCellsLayout layout = cell_layout(vehicle, "soft_soil");
   SoftSoilSetup setup;
   setup.soil = soil;

@@ -47,8 +47,9 @@ class ContactModel {
   virtual void initial_state(std::span<double> x) const;
   // Forces on one track. `wheels` (optional, size geometry().wheel_x_m.size()) gets per-wheel forces.
   // Must be pure: the same arguments give the same result, nothing is remembered between calls.
+  // Default: prepare() then evaluate_prepared() (a model overrides this, or those two, or all three).
   virtual TrackForces evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
-                               std::span<double> dxdt, WheelForce* wheels = nullptr) const = 0;
+                               std::span<double> dxdt, WheelForce* wheels = nullptr) const;
   // Optional split of evaluate() for repeated evaluations at the same (k, x) with different loads:
   // prepare() writes dxdt exactly as evaluate() does, fills `part` and returns true; then
   // evaluate_prepared(k, load, part, wheels) returns what evaluate(k, load, x, dxdt, wheels) would.
@@ -63,14 +64,23 @@ class ContactModel {
 
   // ---- terrain memory (soft ground) ----
   // True for models that read the terrain memory (TrackKinematics::ruts) and press it: the planar
-  // model then keeps one grid for both tracks, of this spacing, and calls press() after every
-  // accepted step for each track (the only place the memory changes).
+  // model then keeps one grid for both tracks, of this spacing, and calls after_step() after every
+  // accepted step (the only place the memory changes).
   virtual bool uses_terrain_memory() const { return false; }
   virtual double terrain_grid_spacing_m() const { return 0.05; }
   virtual std::size_t terrain_grid_max_tiles() const { return 4096; }
-  // `dt_s`: the accepted step just taken (the ground the track left during it is pressed).
-  virtual void press(const TrackKinematics& /*k*/, const TrackLoad& /*load*/, std::span<const double> /*x*/,
-                     double /*dt_s*/, soft::RutGrid& /*ruts*/) const {}
+  // One track's state after an accepted step.
+  struct TrackStep {
+    TrackKinematics k;
+    TrackLoad load;  // load.tension_force_N: the track's longitudinal force F_L
+    std::span<const double> x;
+  };
+  // After an accepted step of `dt_s`, for all tracks at once: judges each track on the memory the step
+  // saw -- verdicts[i] gets why track i cannot go on (a physical verdict that ends the run: the hull's
+  // belly on the ground in a rut deeper than the ground clearance), "" if it can -- then presses the
+  // ground the tracks left during the step. Default: nothing.
+  virtual void after_step(std::span<const TrackStep> /*tracks*/, double /*dt_s*/, soft::RutGrid& /*ruts*/,
+                          std::span<std::string> /*verdicts*/) const {}
 
   // ---- per-track diagnostics (outputs `left_<name>`, `right_<name>` of the planar model) ----
   virtual const VariableList& diagnostic_variables() const;
@@ -78,12 +88,6 @@ class ContactModel {
   // longitudinal force F_L.
   virtual void diagnostics(const TrackKinematics& /*k*/, const TrackLoad& /*load*/, std::span<const double> /*x*/,
                            std::span<double> /*out*/) const {}
-  // Why this track cannot go on (a physical verdict that ends the run: the hull's belly on the ground
-  // in a rut deeper than the ground clearance), "" if it can.
-  virtual std::string immobilised(const TrackKinematics& /*k*/, const TrackLoad& /*load*/,
-                                  std::span<const double> /*x*/) const {
-    return {};
-  }
 
  protected:
   ContactModel() = default;

@@ -105,10 +105,8 @@ class ShearCellsContact final : public ContactModel {
   const TrackModuleParams& geometry() const override { return geom_; }
   const VariableList& state_variables() const override { return states_; }
   void initial_state(std::span<double> x) const override;
-  TrackForces evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
-                       std::span<double> dxdt, WheelForce* wheels = nullptr) const override;
   // One sweep over the cells (state derivatives, per-wheel stress sums); the forces for any load then
-  // cost O(wheels). evaluate() is prepare() + evaluate_prepared().
+  // cost O(wheels). evaluate() is prepare() + evaluate_prepared() (the interface's default).
   bool prepare(const TrackKinematics& k, std::span<const double> x, std::span<double> dxdt,
                LoadFreePart& part) const override;
   TrackForces evaluate_prepared(const TrackKinematics& k, const TrackLoad& load, const LoadFreePart& part,

@@ -87,8 +87,6 @@ class SoftSoilContact final : public ContactModel {
   const TrackModuleParams& geometry() const override { return geom_; }
   const VariableList& state_variables() const override { return shear_.state_variables(); }
   void initial_state(std::span<double> x) const override { shear_.initial_state(x); }
-  TrackForces evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
-                       std::span<double> dxdt, WheelForce* wheels = nullptr) const override;
   bool prepare(const TrackKinematics& k, std::span<const double> x, std::span<double> dxdt,
                LoadFreePart& part) const override;
   TrackForces evaluate_prepared(const TrackKinematics& k, const TrackLoad& load, const LoadFreePart& part,
@@ -97,12 +95,16 @@ class SoftSoilContact final : public ContactModel {
   bool uses_terrain_memory() const override { return true; }
   double terrain_grid_spacing_m() const override { return params_.grid_spacing_m; }
   std::size_t terrain_grid_max_tiles() const override { return static_cast<std::size_t>(params_.max_grid_tiles); }
+  // Judges both tracks (belly on the ground: the deepest sinkage beyond the ground clearance), then
+  // presses what they left; one evaluation per track serves both.
+  void after_step(std::span<const TrackStep> tracks, double dt_s, soft::RutGrid& ruts,
+                  std::span<std::string> verdicts) const override;
+  // The press of one track alone (as after_step() does for each track).
   void press(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x, double dt_s,
-             soft::RutGrid& ruts) const override;
+             soft::RutGrid& ruts) const;
   const VariableList& diagnostic_variables() const override { return diagnostics_; }
   void diagnostics(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
                    std::span<double> out) const override;
-  std::string immobilised(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x) const override;
 
   // The soil under this track and its shear cells.
   const soft::SoilLaw& soil_law() const { return law_; }
@@ -118,8 +120,6 @@ class SoftSoilContact final : public ContactModel {
     double sinkage_front_m = 0, sinkage_rear_m = 0, sinkage_mean_m = 0, sinkage_max_m = 0;
   };
   SoilState soil_state(const TrackKinematics& k, const double* wheel_loads_N, double* z = nullptr) const;
-  // Wheel loads at (k, load) with the span tensions of the track's own force (as evaluate()).
-  void wheel_loads_at(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x, double* N) const;
 
  private:
   // The load-independent part of the soil terms at kinematics k (prep_size() values): per row and wheel
@@ -131,6 +131,22 @@ class SoftSoilContact final : public ContactModel {
   SoilState soil_from(const TrackKinematics& k, const double* N, const double* prep, double* z) const;
   // Shear force sums -> forces for wheel loads N: fx, fy, moment (through the belt).
   void shear_forces(const double* sums, const double* N, double& fx, double& fy, double& m) const;
+  // From a prepared part: the wheel loads N (with the span tensions of the track's own force), the
+  // forces and the soil state; z (optional) gets every cell's sinkage.
+  struct Solved {
+    TrackForces forces;
+    SoilState soil;
+  };
+  Solved solve(const TrackKinematics& k, const TrackLoad& load, const LoadFreePart& part, double* N, double* z) const;
+  // One whole evaluation at (k, load, x) for the after-step work: loads, forces, soil state, and the
+  // sinkage of every cell when `with_sinkage`.
+  struct Ground {
+    std::vector<double> N, z;
+    Solved solved;
+  };
+  Ground ground(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x, bool with_sinkage) const;
+  std::string verdict(const SoilState& s) const;
+  void press_ground(const TrackKinematics& k, const Ground& g, double dt_s, soft::RutGrid& ruts) const;
   struct Run {
     std::size_t begin, end;  // columns [begin, end), rear to front
     int wheel;               // the wheel they carry (-1 none)

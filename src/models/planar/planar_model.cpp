@@ -443,15 +443,15 @@ void PlanarModel::after_step(double t, std::span<const double> x, int mode, sim:
   const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr, d.ruts.get());
   auto k = track_kinematics(m_, h, drive_->belt_speeds(t, driveline::StateRef(drive_state(x), mode, data.inputs)));
   k[0].ruts = k[1].ruts = d.ruts.get();
-  const contact::TrackLoad loads[2] = {{e.load_left_N, e.load_centre_x_m, e.left.longitudinal_N},
-                                       {e.load_right_N, e.load_centre_right_x_m, e.right.longitudinal_N}};
-  const std::span<const double> xs[2] = {x.subspan(contact_left_.offset, contact_left_.size),
-                                         x.subspan(contact_right_.offset, contact_right_.size)};
-  // The verdict first (the sinkage on the memory the step saw), then the ground both tracks left.
+  const contact::ContactModel::TrackStep tracks[2] = {
+      {k[0], {e.load_left_N, e.load_centre_x_m, e.left.longitudinal_N}, x.subspan(contact_left_.offset, contact_left_.size)},
+      {k[1], {e.load_right_N, e.load_centre_right_x_m, e.right.longitudinal_N},
+       x.subspan(contact_right_.offset, contact_right_.size)}};
+  // The verdicts (the sinkage on the memory the step saw), then the ground both tracks left.
+  std::string why[2];
+  m_.contact->after_step(tracks, dt, *d.ruts, why);
   for (int s = 0; s < 2 && d.immobilised.empty(); ++s)
-    if (std::string why = m_.contact->immobilised(k[s], loads[s], xs[s]); !why.empty())
-      d.immobilised = fmt::format("{} track at t = {:.3f} s: {}", s == 0 ? "left" : "right", t, why);
-  for (int s = 0; s < 2; ++s) m_.contact->press(k[s], loads[s], xs[s], dt, *d.ruts);
+    if (!why[s].empty()) d.immobilised = fmt::format("{} track at t = {:.3f} s: {}", s == 0 ? "left" : "right", t, why[s]);
 }
 
 std::string PlanarModel::no_headway(double t, std::span<const double> x, int mode, sim::ModelData& data) const {
