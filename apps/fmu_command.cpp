@@ -78,7 +78,7 @@ std::string model_description(const analysis::PreparedScenario& prep, const std:
   x += fmt::format(
       "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" "
       "canInterpolateInputs=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" "
-      "canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"false\" canSerializeFMUstate=\"false\" "
+      "canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"false\" "
       "providesDirectionalDerivative=\"false\"/>\n",
       id);
   x += "  <UnitDefinitions>\n";

@@ -88,6 +88,15 @@ struct Instance {
   std::vector<capi::FmuParameter> params;  // the model description's parameters (value references after outputs)
   std::vector<double> param_values;        // NaN: not set, the packaged scenario's value acts
   bool failed = false;
+  // Every call that changed the run since it started (an input set, an advance_to), from the inputs it
+  // started with: replaying them on a new simulator gives the same run bit for bit (FMU states).
+  struct Call {
+    std::size_t input;  // the input set, or kAdvance
+    double value;       // its value, or the end time of the advance
+  };
+  static constexpr std::size_t kAdvance = static_cast<std::size_t>(-1);
+  std::vector<double> start_inputs;
+  std::vector<Call> calls;
 
   void log(fmi2Status status, const char* category, const std::string& message) const {
     if (callbacks.logger && (logging || status >= fmi2Discard))
@@ -183,7 +192,23 @@ void start(Instance& in) {
   in.failed = false;
   for (std::size_t k = 0; k < in.inputs.size(); ++k)
     if (!std::isnan(in.inputs[k])) in.sim->set_input(k, in.inputs[k]);
+  in.start_inputs = in.inputs;
+  in.calls.clear();
 }
+
+// An FMU state (fmi2GetFMUstate): what the instance was started with and every call since. The
+// simulator's data (integrator history, the model's memory) is not copied: it is made again by
+// replaying the calls on a new simulator, which the step API does identically (deterministic), so a
+// restored run continues bit for bit as the saved one did; restoring costs the run up to that point.
+struct SavedState {
+  State state;
+  double start_time;
+  std::optional<double> tolerance;
+  std::vector<double> inputs, param_values, start_inputs;
+  std::vector<Instance::Call> calls;
+  bool failed;
+  bool started;
+};
 
 fmi2Status not_supported(fmi2Component c, const char* function) {
   Instance* in = as_instance(c);
@@ -372,7 +397,10 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
                    }
                    for (std::size_t k = 0; k < nvr; ++k) {
                      if (vr[k] >= nu) continue;
-                     if (in.sim) in.sim->set_input(vr[k], value[k]);  // range checked here (ConfigError)
+                     if (in.sim) {
+                       in.sim->set_input(vr[k], value[k]);  // range checked here (ConfigError)
+                       in.calls.push_back({vr[k], value[k]});
+                     }
                      in.inputs[vr[k]] = value[k];
                    }
                    return fmi2OK;
@@ -393,6 +421,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
              fmt::format("fmi2DoStep: the run ended at t = {:g} s: {}", s.time(), s.verdict().reason));
       return fmi2Discard;
     }
+    in.calls.push_back({Instance::kAdvance, currentCommunicationPoint + communicationStepSize});
     if (!s.advance_to(currentCommunicationPoint + communicationStepSize)) {
       in.failed = true;
       in.state = State::Error;
@@ -447,9 +476,57 @@ TRACKDYN_NO_VARIABLES(fmi2SetBoolean, const fmi2Boolean[])
 TRACKDYN_NO_VARIABLES(fmi2SetString, const fmi2String[])
 #undef TRACKDYN_NO_VARIABLES
 
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate*) { return not_supported(c, "fmi2GetFMUstate"); }
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate) { return not_supported(c, "fmi2SetFMUstate"); }
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate*) { return not_supported(c, "fmi2FreeFMUstate"); }
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* FMUstate) {
+  return guarded(c, "fmi2GetFMUstate",
+                 {State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated},
+                 [&](Instance& in) {
+                   if (!FMUstate) return in.error("fmi2GetFMUstate: NULL FMUstate pointer");
+                   auto saved = std::make_unique<SavedState>(SavedState{in.state, in.start_time, in.tolerance, in.inputs,
+                                                                        in.param_values, in.start_inputs, in.calls,
+                                                                        in.failed, in.sim != nullptr});
+                   // A state given back is overwritten (the standard lets the FMU reuse it).
+                   delete static_cast<SavedState*>(*FMUstate);
+                   *FMUstate = saved.release();
+                   return fmi2OK;
+                 });
+}
+
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
+  return guarded(c, "fmi2SetFMUstate",
+                 {State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated, State::Error},
+                 [&](Instance& in) {
+                   if (!FMUstate) return in.error("fmi2SetFMUstate: NULL FMUstate");
+                   const SavedState& saved = *static_cast<const SavedState*>(FMUstate);
+                   if (saved.param_values != in.param_values || saved.tolerance != in.tolerance) {
+                     in.tolerance = saved.tolerance;
+                     in.prepare(saved.param_values);  // the model as it was (its checks passed then)
+                   }
+                   in.sim.reset();
+                   in.start_time = saved.start_time;
+                   in.inputs = saved.start_inputs;
+                   if (saved.started) {
+                     start(in);  // the run replayed: the same calls on a new simulator
+                     for (const auto& call : saved.calls) {
+                       if (call.input != Instance::kAdvance) in.sim->set_input(call.input, call.value);
+                       else if (!in.sim->advance_to(call.value)) break;
+                       in.calls.push_back(call);
+                     }
+                   }
+                   in.inputs = saved.inputs;
+                   in.failed = saved.failed;
+                   in.state = saved.state;
+                   return fmi2OK;
+                 });
+}
+
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* FMUstate) {
+  if (!as_instance(c)) return fmi2Error;
+  if (FMUstate) {
+    delete static_cast<SavedState*>(*FMUstate);
+    *FMUstate = nullptr;
+  }
+  return fmi2OK;
+}
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate, size_t*) {
   return not_supported(c, "fmi2SerializedFMUstateSize");
 }

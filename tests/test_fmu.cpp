@@ -5,8 +5,10 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -71,6 +73,10 @@ struct Fmu {
   fmi2ResetTYPE* reset = nullptr;
   fmi2GetBooleanStatusTYPE* get_boolean_status = nullptr;
   fmi2GetVersionTYPE* version = nullptr;
+  fmi2GetFMUstateTYPE* get_state = nullptr;
+  fmi2SetFMUstateTYPE* set_state = nullptr;
+  fmi2FreeFMUstateTYPE* free_state = nullptr;
+  std::string xml;
   fmi2CallbackFunctions callbacks{logger, nullptr, nullptr, nullptr, nullptr};
 
   Fmu(const io::Document& scenario, const std::vector<std::string>& overrides, const std::string& id) {
@@ -81,7 +87,7 @@ struct Fmu {
     std::ifstream f(dir / "modelDescription.xml");
     std::stringstream ss;
     ss << f.rdbuf();
-    const std::string xml = ss.str();
+    xml = ss.str();
     guid = attribute(xml, 0, "guid");
     for (std::size_t at = xml.find("<ScalarVariable "); at != std::string::npos; at = xml.find("<ScalarVariable ", at + 1)) {
       const std::string name = attribute(xml, at, "name");
@@ -116,6 +122,9 @@ struct Fmu {
     reset = reinterpret_cast<fmi2ResetTYPE*>(sym("fmi2Reset"));
     get_boolean_status = reinterpret_cast<fmi2GetBooleanStatusTYPE*>(sym("fmi2GetBooleanStatus"));
     version = reinterpret_cast<fmi2GetVersionTYPE*>(sym("fmi2GetVersion"));
+    get_state = reinterpret_cast<fmi2GetFMUstateTYPE*>(sym("fmi2GetFMUstate"));
+    set_state = reinterpret_cast<fmi2SetFMUstateTYPE*>(sym("fmi2SetFMUstate"));
+    free_state = reinterpret_cast<fmi2FreeFMUstateTYPE*>(sym("fmi2FreeFMUstate"));
     // every function of the co-simulation interface is exported
     for (const char* name : {"fmi2GetTypesPlatform", "fmi2SetDebugLogging", "fmi2GetInteger", "fmi2GetBoolean",
                              "fmi2GetString", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate",
@@ -410,5 +419,65 @@ TEST(Fmu, ABadParameterIsAnErrorNamingTheFieldAndChangesNothing) {
   ASSERT_EQ(fmu.enter(c), fmi2OK);
   ASSERT_EQ(fmu.get_real(c, &kb, 1, &v), fmi2OK);
   EXPECT_EQ(v, 1.4);
+  fmu.free_instance(c);
+}
+
+TEST(Fmu, ASavedStateRestoredContinuesBitForBitAsTheSavedRun) {
+  const std::string file = kScenarios + "brake_turn_kb1.4.yaml";
+  Fmu fmu(file, {}, "state");
+  EXPECT_NE(fmu.xml.find("canGetAndSetFMUstate=\"true\""), std::string::npos);
+  fmi2Component c = fmu.make();
+  ASSERT_NE(c, nullptr);
+  const fmi2ValueReference engine = fmu.vr.at("inputs.engine_torque_Nm");
+  ASSERT_EQ(fmu.enter(c), fmi2OK);
+  ASSERT_EQ(fmu.exit(c), fmi2OK);
+  // Up to 0.6 s with an input set on the way (the brake locks at about 1 s, after the save).
+  for (int k = 0; k < 60; ++k) {
+    if (k == 30) {
+      const double torque = 170.0;
+      ASSERT_EQ(fmu.set_real(c, &engine, 1, &torque), fmi2OK);
+    }
+    ASSERT_EQ(fmu.do_step(c, k * 0.01, 0.01, fmi2True), fmi2OK);
+  }
+  fmi2FMUstate saved = nullptr;
+  ASSERT_EQ(fmu.get_state(c, &saved), fmi2OK);
+  ASSERT_NE(saved, nullptr);
+  // The first advance: 1 ms steps to 1.6 s with another input change, every output at every step.
+  auto advance = [&] {
+    std::vector<std::vector<double>> y;
+    for (int k = 0; k < 1000; ++k) {
+      if (k == 500) {
+        const double torque = 160.0;
+        EXPECT_EQ(fmu.set_real(c, &engine, 1, &torque), fmi2OK);
+      }
+      EXPECT_EQ(fmu.do_step(c, 0.6 + k * 1e-3, 1e-3, fmi2True), fmi2OK);
+      y.push_back(fmu.read_outputs(c));
+    }
+    return y;
+  };
+  const auto first = advance();
+  ASSERT_EQ(fmu.set_state(c, saved), fmi2OK);
+  double u = 0;
+  ASSERT_EQ(fmu.get_real(c, &engine, 1, &u), fmi2OK);
+  EXPECT_EQ(u, 170.0);  // the input as it was set at the save
+  // Values differing in any bit (NaN outputs compare as equal bits).
+  auto differing = [](const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b) {
+    std::size_t n = a.size() == b.size() ? 0 : 1;
+    for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k)
+      for (std::size_t j = 0; j < a[k].size(); ++j) n += std::memcmp(&a[k][j], &b[k][j], sizeof(double)) != 0;
+    return n;
+  };
+  EXPECT_EQ(differing(first, advance()), 0u);  // bit for bit
+  const auto mode = std::find(fmu.outputs.begin(), fmu.outputs.end(), "outputs.drive_mode");
+  ASSERT_NE(mode, fmu.outputs.end());
+  const auto j = static_cast<std::size_t>(mode - fmu.outputs.begin());
+  EXPECT_NE(first.front()[j], first.back()[j]);  // the brake locked within the advance
+  // The state can be restored again, after a reset too; then freed.
+  ASSERT_EQ(fmu.reset(c), fmi2OK);
+  ASSERT_EQ(fmu.set_state(c, saved), fmi2OK);
+  EXPECT_EQ(differing(first, advance()), 0u);
+  EXPECT_EQ(fmu.set_state(c, nullptr), fmi2Error);
+  ASSERT_EQ(fmu.free_state(c, &saved), fmi2OK);
+  EXPECT_EQ(saved, nullptr);
   fmu.free_instance(c);
 }
