@@ -20,9 +20,9 @@ bin="${1:-$here/build/trackdyn}"
   echo
   "$bin" schema scenario --model ride
   echo
-  echo "## vehicle (model: ride)"
+  echo "## half-vehicle (model: ride, the older format; a vehicle file with its \`ride\` group replaces it)"
   echo
-  "$bin" schema vehicle --model ride
+  "$bin" schema half-vehicle
   echo
   echo "## soil (model: ride)"
   echo

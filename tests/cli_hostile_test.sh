@@ -11,7 +11,9 @@ run_timeout=5  # every reproducer answers within 5 s
 no_nonfinite() { ! grep -qiwE 'nan|inf|-inf' "$1" || { echo "  inf/nan in $1"; return 1; }; }
 # Scenario copies that live in $work but point at the bundled files.
 absolute() { sed -e "s#\.\./vehicles/#$ex/vehicles/#" -e "s#\.\./terrain/#$ex/terrain/#" -e "s#\.\./soils/#$ex/soils/#" "$1"; }
-ride="$work/ride.yaml"; absolute "$ex/scenarios/ride_grade_e_sandy_loam_60kmh.yaml" >"$ride"
+# The ride cases run on the older half-vehicle file (still read): its own fields and guards.
+ride="$work/ride.yaml"; absolute "$ex/scenarios/ride_grade_e_sandy_loam_60kmh.yaml" | sed -e "s#li_tang_2015.yaml#li_tang_2015_half.yaml#" >"$ride"
+ridefull="$work/ridefull.yaml"; absolute "$ex/scenarios/ride_grade_e_sandy_loam_60kmh.yaml" >"$ridefull"
 cells="$work/cells.yaml"; absolute "$ex/scenarios/shear_cells_step_steer_10mps.yaml" >"$cells"
 speed7="$work/speed7.yaml"; absolute "$ex/scenarios/speed_study_7mps.yaml" >"$speed7"
 { printf 'vehicle: %s\nterrain: %s\nduration_s: 6\ndrive:\n' "$ex/vehicles/gerbert_olsson_1982.yaml" \
@@ -71,6 +73,16 @@ sed -e "s#sandy_loam.yaml#nothere.yaml#" "$ride" >"$work/nosoil.yaml"
 check "ride missing soil exit 2" run 2 run "$work/nosoil.yaml"
 check "ride missing soil names referrer and field" contains "$err" "nosoil.yaml: field 'ground.soil': cannot read '$ex/soils/nothere.yaml': no such file"
 sed -e "s#li_tang_2015_half.yaml#nothere.yaml#" "$ride" >"$work/noveh.yaml"
+# The same guards through the vehicle file every model reads (the ride model derives its half vehicle).
+check "ride full mass 1e308 exit 2" run 2 run "$ridefull" --set vehicle.mass_kg=1e308 --out "$work/of1"
+check "ride full mass named" contains "$err" "li_tang_2015.yaml (--set): field 'mass_kg': expected a finite number (0, 1e+08] kg"
+check "ride full mass writes nothing" empty_dir "$work/of1"
+check "ride full sprocket far behind exit 2" run 2 run "$ridefull" --set vehicle.ride.sprocket.x_m=-1e300 --out "$work/of2"
+check "ride full sprocket named" contains "$err" "field 'ride.sprocket.x_m'"
+check "ride full stiff suspension exit 2" run 2 run "$ridefull" --set vehicle.suspension.heave_stiffness_N_per_m=6e11 --out "$work/of3"
+check "ride full stiff suspension names the file's field" contains "$err" "suspension.heave_stiffness_N_per_m = 6e+11 N/m"
+check "ride full without ride group exit 2" run 2 run "$ridefull" --set vehicle=$ex/vehicles/gerbert_olsson_1982.yaml
+check "ride full without ride group names it" contains "$err" "gerbert_olsson_1982.yaml: field 'ride': missing"
 check "ride missing vehicle exit 2" run 2 run "$work/noveh.yaml"
 check "ride missing vehicle names referrer and field" contains "$err" "noveh.yaml: field 'vehicle': cannot read"
 mkdir -p "$work/adir"

@@ -236,8 +236,9 @@ TEST(Hardening, BundledExamplesLoadWithoutWarnings) {
     std::stringstream buf;
     buf << in.rdbuf();
     const std::string text = buf.str();
-    const bool ride = text.find("model: ride") != std::string::npos || entry.path().filename() == "li_tang_2015_half.yaml";
-    if (kind == "vehicles" && ride) (void)io::load_yaml_file<soft::RideVehicle>(p, {}, &w);
+    const bool ride = text.find("model: ride") != std::string::npos;
+    const bool half = text.find("half_vehicle_mass_kg:") != std::string::npos;  // the older half-vehicle format
+    if (kind == "vehicles" && half) (void)io::load_yaml_file<soft::RideVehicle>(p, {}, &w);
     else if (kind == "vehicles") (void)io::load_yaml_file<Vehicle>(p, {}, &w);
     else if (kind == "terrain") (void)io::load_yaml_file<Terrain>(p, {}, &w);
     else if (kind == "soils") (void)io::load_yaml_file<soft::Soil>(p, {}, &w);

@@ -45,7 +45,7 @@ TEST(Provenance, EchoOfEveryBundledScenarioPreparesToTheSameInputs) {
     const std::string f = e.path().string();
     const auto first = analysis::prepare_scenario(f);
     const bool ride = first.setup.model == "ride";
-    const std::vector<std::string> sets = {"duration_s=2.5", ride ? "vehicle.half_vehicle_mass_kg=20001" : "vehicle.cog.height_m=0.61",
+    const std::vector<std::string> sets = {"duration_s=2.5", "vehicle.cog.height_m=0.61",
                                            ride ? "soil.n=1.05" : "terrain.friction_coefficient=0.71"};
     const auto a = analysis::prepare_scenario(f, sets);
     ASSERT_FALSE(a.echo.empty()) << f;

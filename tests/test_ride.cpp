@@ -114,8 +114,7 @@ TEST(Ride, CrossModelStaticLoadsOnRigidGround) {
   // Soft-soil terms off (rigid ground), no pretension, CoG 0.25 m behind the wheel-base centre: the
   // wheel loads must be the linear distribution of the seed-000 track module for the same vehicle.
   std::vector<std::string> ov{"ground.type=rigid", "ground.road=flat", "ground.rigid_stiffness_N_per_m3=2e10",
-                              "duration_s=1", "vehicle.track_pretension_N=0",
-                              "vehicle.road_wheel_x_m=[-2.05,-1.13,-0.21,0.71,1.63,2.55]"};
+                              "duration_s=1", "vehicle.track.running_gear.pretension_N=0", "vehicle.cog.x_m=-0.25"};
   const auto p = prepare_ride(kScenario, ov);
   const RideModel& m = *p.model;
   const auto y = static_outputs(m);
@@ -224,8 +223,9 @@ TEST(Ride, BadInputNamesTheField) {
   EXPECT_EQ(field_of({"soil.n=0"}), "n");
   EXPECT_EQ(field_of({"soil.friction_angle_deg=95"}), "friction_angle_deg");
   EXPECT_EQ(field_of({"soil.k_phi=-3"}), "k_phi");
-  EXPECT_EQ(field_of({"vehicle.road_wheel_x_m=[1,0.5]"}), "road_wheel_x_m[1]");
-  EXPECT_EQ(field_of({"vehicle.sprocket_x_m=0"}), "sprocket_x_m");
+  EXPECT_EQ(field_of({"vehicle.track.road_wheels.positions_m=[1,0.5,2,3,4,5]"}), "track.road_wheels.positions_m[1]");
+  EXPECT_EQ(field_of({"vehicle.ride.sprocket.x_m=0"}), "ride.sprocket.x_m");
+  EXPECT_EQ(field_of({"vehicle.ride.jounce_travel_m=-1"}), "ride.jounce_travel_m");
   EXPECT_EQ(field_of({"model=planar"}), "model");
   try {
     (void)prepare_ride(kScenario, {"ground.road_csv=../../tests/data/road_not_monotonic.csv", "ground.road=csv"});

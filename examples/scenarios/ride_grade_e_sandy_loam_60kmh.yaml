@@ -5,7 +5,7 @@
 name: "Ride: grade E road, sandy loam, 60 km/h (Li & Tang 2015)"
 description: Vertical acceleration of the hull and sprocket tractive force on soft random terrain
 model: ride
-vehicle: ../vehicles/li_tang_2015_half.yaml
+vehicle: ../vehicles/li_tang_2015.yaml
 duration_s: 20
 ground:
   type: soft

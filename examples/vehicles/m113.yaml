@@ -13,6 +13,14 @@ source: >-
   centred over the road wheels (the Chrono COM is 0.02 m from the wheel-span middle); free-span angles
   25 deg (sprocket to first wheel) and 15 deg (last wheel to idler). ASSUMED: contact length = wheel span +
   one shoe pitch (2.822 m), pretension 10 kN.
+  Ride model (suspension and ride groups): road wheel 35.56 kg and radius 0.305 m (M113_RoadWheel.cpp),
+  suspension arm 75.26 kg, torsion bar 2.5e4 N m/rad with 500 N m s/rad, arm 0.288 m long horizontally
+  (M113_Suspension.cpp); idler radius 0.255 m (M113 idler data). DERIVED: per-wheel rate 2.5e4 / 0.288^2
+  = 301 kN/m and damping 6.0 kN s/m at the wheel, unsprung mass = wheel + half the arm (73 kg); heave
+  rates per track = 5 x those, pitch rates = per-wheel rate x sum of x^2 (4.449 m^2); pitch and roll radii
+  of gyration from the Chrono chassis inertia ratios (Iyy/Izz 0.975, Ixx/Izz 0.167) applied to the yaw
+  inertia; sprocket and idler axle heights from their Chrono positions (0.655 m ahead of the first, 0.628 m
+  behind the last road wheel) and the track angles above. ASSUMED: jounce travel 0.18 m, rebound 0.10 m.
 mass_kg: 11343
 yaw_radius_of_gyration_m: 1.5936   # sqrt(28805.57 / 11343)
 ground_clearance_m: 0.43           # assumed: published M113A2/A3 specification (17 in)
@@ -36,3 +44,22 @@ track:
     pretension_N: 10000            # assumed
 driveline:
   steering: regenerative
+suspension:
+  heave_stiffness_N_per_m: 1507000      # 5 x 301.4 kN/m (derived, see source)
+  heave_damping_Ns_per_m: 30150         # 5 x 6.03 kN s/m
+  pitch_stiffness_Nm_per_rad: 1341000   # 301.4 kN/m x 4.449 m^2
+  pitch_damping_Nms_per_rad: 26830      # 6.03 kN s/m x 4.449 m^2
+  roll_radius_of_gyration_m: 0.651      # estimated, see source
+  pitch_radius_of_gyration_m: 1.573     # estimated, see source
+ride:
+  road_wheel_mass_kg: 73.2              # wheel 35.56 kg + half the arm's 75.26 kg
+  road_wheel_radius_m: 0.305
+  jounce_travel_m: 0.18                 # assumed
+  rebound_travel_m: 0.10                # assumed
+  idler:
+    x_m: -1.962                         # 0.628 m behind the last road wheel (Chrono)
+    axle_height_m: 0.42                 # from the 15 deg rear track angle
+    radius_m: 0.255
+  sprocket:
+    x_m: 1.989                          # 0.655 m ahead of the first road wheel (Chrono)
+    axle_height_m: 0.55                 # from the 25 deg front track angle

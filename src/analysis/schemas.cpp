@@ -4,6 +4,7 @@
 
 #include "trackdyn/analysis/sweep.hpp"
 #include "trackdyn/core/error.hpp"
+#include "trackdyn/models/ride/ride_model.hpp"
 #include "trackdyn/models/steady/skid_steer.hpp"
 #include "trackdyn/scenarios/registry.hpp"
 
@@ -35,7 +36,8 @@ std::vector<schema::DocRow> under(std::vector<schema::DocRow> rows, std::string_
 
 const std::vector<SchemaEntry>& schemas() {
   static const std::vector<SchemaEntry> list{
-      {"vehicle", "a vehicle file (--model ride: the ride model's vehicle)"},
+      {"vehicle", "a vehicle file (every model; the ride model's own fields are its `ride` group)"},
+      {"half-vehicle", "the ride model's older half-vehicle file (still read; a vehicle file replaces it)"},
       {"terrain", "a hard-ground terrain file (steady state, planar model)"},
       {"soil", "a soil file (Bekker/Wong parameters; ride model)"},
       {"scenario", "a scenario file of --model MODEL (default planar)"},
@@ -57,6 +59,11 @@ std::string schema_names() {
 
 std::vector<schema::DocRow> describe_schema(const std::string& which, const std::string& model) {
   if (which == "scenario") return model_entry(model.empty() ? "planar" : model).describe();
+  if (which == "half-vehicle") {
+    if (!model.empty() && model != "ride")
+      throw ConfigError({}, "--model", "the half-vehicle format belongs to the ride model: drop --model");
+    return schema::describe<soft::RideVehicle>();
+  }
   if (which == "study" || which == "steady-case") {
     if (!model.empty() && model != "planar")
       throw ConfigError({}, "--model", "the " + which + " format is the same for every model: drop --model");

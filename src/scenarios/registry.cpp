@@ -118,7 +118,7 @@ const std::vector<ModelEntry>& models() {
        describe_with<dynamics::Scenario, Vehicle, Terrain, soft::Soil>({"vehicle", "terrain", "soil"})},
       {"ride", "half vehicle (hull heave/pitch, road wheels) on soft random terrain with soil memory (Li & Tang 2015)",
        soft::prepare_ride_scenario, describe_scenario<soft::RideScenario>,
-       describe_with<soft::RideScenario, soft::RideVehicle, soft::Soil>({"vehicle", "soil"})},
+       describe_with<soft::RideScenario, Vehicle, soft::Soil>({"vehicle", "soil"})},
   };
   return list;
 }

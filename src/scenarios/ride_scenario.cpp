@@ -6,6 +6,7 @@
 
 #include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/io/json.hpp"
+#include "trackdyn/io/files.hpp"
 #include "trackdyn/io/yaml.hpp"
 #include "trackdyn/scenarios/files.hpp"
 #include "trackdyn/scenarios/ride_scenario.hpp"
@@ -37,10 +38,29 @@ PreparedRide prepare_ride(const io::Document& doc, const std::vector<std::string
   const auto& sc = out.scenario;
   auto rel = [&](const std::string& f) { return doc.resolve(f); };
   RideSetup setup;
-  if (!sc.vehicle_file.empty())
-    setup.vehicle = io::referenced(scenario_file, "vehicle", [&] { return load_ride_vehicle(rel(sc.vehicle_file), veh); });
-  else if (auto in = reader.inline_mapping("vehicle")) setup.vehicle = io::load_yaml<RideVehicle>(*in, veh);
-  else throw ConfigError(scenario_file, "vehicle", "expected a file name or the vehicle's fields (a mapping)");
+  // The vehicle: a vehicle file every model reads (the half vehicle derived from it), or the older
+  // half-vehicle format; told apart by their keys (mass_kg against half_vehicle_mass_kg).
+  auto derive = [&](const Vehicle& full, const std::string& where) {
+    out.full_vehicle = full;
+    try {
+      return half_vehicle(full);
+    } catch (const ConfigError& e) {
+      if (e.file().empty()) throw e.with_file(where);
+      throw;
+    }
+  };
+  if (!sc.vehicle_file.empty()) {
+    const std::string path = rel(sc.vehicle_file);
+    setup.vehicle = io::referenced(scenario_file, "vehicle", [&] {
+      if (io::document_kind(io::Document(path)) == "vehicle") return derive(load_vehicle(path, veh), path);
+      return load_ride_vehicle(path, veh);
+    });
+  } else if (auto in = reader.inline_mapping("vehicle")) {
+    if (in->has_key("mass_kg")) setup.vehicle = derive(io::load_yaml<Vehicle>(*in, veh), scenario_file);
+    else setup.vehicle = io::load_yaml<RideVehicle>(*in, veh);
+  } else {
+    throw ConfigError(scenario_file, "vehicle", "expected a file name or the vehicle's fields (a mapping)");
+  }
   if (sc.ground.type == GroundType::Soft)
     setup.soil = io::referenced(scenario_file, "ground.soil", [&] { return load_soil(rel(sc.ground.soil_file), soil); });
   else setup.soil = elastic_ground(sc.ground.rigid_stiffness_N_per_m3, sc.ground.rigid_friction_coefficient);
@@ -79,7 +99,12 @@ analysis::PreparedScenario prepare_ride_scenario(const io::Document& scenario, c
   if (options.record_inputs) {
     nlohmann::json j;
     j["scenario"] = io::to_json(r.scenario);
-    j["vehicle"] = io::to_json(r.model->setup().vehicle);
+    if (r.full_vehicle) {
+      j["vehicle"] = io::to_json(*r.full_vehicle);
+      j["half_vehicle"] = io::to_json(r.model->setup().vehicle);
+    } else {
+      j["vehicle"] = io::to_json(r.model->setup().vehicle);
+    }
     j["soil"] = io::to_json(r.model->setup().soil);
     p.inputs_json = j.dump();
     // The self-contained echo: the resolved vehicle and soil beside the scenario, a CSV road copied.

@@ -146,7 +146,8 @@ def test_steady_set_typo_suggests_too(cli, examples):
 # ---------------------------------------------------------------- 5. every format a user writes is printable
 
 @pytest.mark.parametrize("which,model,field", [
-    ("soil", None, "k_phi"), ("vehicle", "ride", "half_vehicle_mass_kg"), ("drive", "planar", "type"),
+    ("soil", None, "k_phi"), ("vehicle", "ride", "ride.road_wheel_mass_kg"), ("half-vehicle", None, "half_vehicle_mass_kg"),
+    ("drive", "planar", "type"),
     ("drive", "ride", "max_sprocket_speed_radps"), ("contact", None, "shear_cells.shear_modulus_m"),
     ("ground", None, "iso8608.iso_class"), ("road", None, "road_csv"), ("terrain", None, "friction_coefficient"),
 ])
@@ -158,23 +159,32 @@ def test_schema_prints_every_user_format(cli, which, model, field):
     assert field in trackdyn.schema(which, model)
 
 
-def test_schema_refuses_a_model_without_the_format_and_vehicle_differs_per_model(cli):
+def test_schema_refuses_a_model_without_the_format_and_one_vehicle_serves_every_model(cli):
     p = subprocess.run([cli, "schema", "terrain", "--model", "ride"], capture_output=True, text=True)
     assert p.returncode == 2 and "ride model" in p.stderr and "terrain" in p.stderr
     planar = subprocess.run([cli, "schema", "vehicle"], capture_output=True, text=True).stdout
     ride = subprocess.run([cli, "schema", "vehicle", "--model", "ride"], capture_output=True, text=True).stdout
-    assert "`mass_kg`" in planar and "`mass_kg`" not in ride and "`half_vehicle_mass_kg`" in ride
+    assert planar == ride and "`mass_kg`" in ride and "`ride.jounce_travel_m`" in ride
+    half = subprocess.run([cli, "schema", "half-vehicle"], capture_output=True, text=True).stdout
+    assert "`half_vehicle_mass_kg`" in half and "`half_vehicle_mass_kg`" not in ride
     p = subprocess.run([cli, "schema", "soill"], capture_output=True, text=True)
     assert p.returncode == 2 and "soil" in p.stderr
     assert set(trackdyn.schemas()) >= {"vehicle", "terrain", "soil", "scenario", "study", "drive", "contact", "road"}
 
 
-def test_a_planar_vehicle_given_to_the_ride_model_names_the_format_and_page(cli, examples):
+def test_a_vehicle_without_the_ride_group_given_to_the_ride_model_names_the_group_and_page(cli, examples):
     p = subprocess.run([cli, "run", examples / "scenarios/ride_grade_e_sandy_loam_60kmh.yaml",
                         "--set", "vehicle=../vehicles/cvrt.yaml"], capture_output=True, text=True)
     assert p.returncode == 2
-    assert "not a ride-model vehicle file" in p.stderr and "trackdyn schema vehicle --model ride" in p.stderr
+    assert "cvrt.yaml: field 'ride': missing" in p.stderr and "trackdyn schema vehicle" in p.stderr
     assert "docs/ride.md" in p.stderr and "unknown field" not in p.stderr
+
+
+def test_a_half_vehicle_file_given_to_steady_names_its_format(cli, examples):
+    p = subprocess.run([cli, "steady", examples / "vehicles/li_tang_2015_half.yaml", "-n", "2"],
+                       capture_output=True, text=True)
+    assert p.returncode == 2
+    assert "half-vehicle file of the ride model" in p.stderr and "unknown field" not in p.stderr
 
 
 # ---------------------------------------------------------------- 7. Python habits

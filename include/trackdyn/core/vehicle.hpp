@@ -132,6 +132,76 @@ struct Suspension {
   }
 };
 
+// An end wheel of the track (idler or drive sprocket) as the ride model needs it: where its axle is.
+// Positions are from the contact centre (as the road wheels'), heights above the ground plane.
+struct EndWheel {
+  double x_m = std::nan("");             // absent: from the track angle at that end
+  double axle_height_m = std::nan("");
+  double radius_m = 0.0;                  // idler only (the sprocket's is track.sprocket_radius_m)
+
+  template <class V>
+  void visit(V& v, bool idler) {
+    v.field("x_m", x_m,
+            {.unit = "m", .doc = "axle position from the contact centre, + forward; absent: where the free span at the "
+                                 "track's front_/rear_track_angle_deg from the end road wheel meets this wheel",
+             .min = -1e3, .max = 1e3, .plausible_min = -10.0, .plausible_max = 10.0});
+    v.field("axle_height_m", axle_height_m,
+            {.unit = "m", .doc = "axle height above the ground plane (vehicle at its design position)", .min = 0.0,
+             .max = 100.0, .min_open = true, .required = true, .plausible_min = 0.1, .plausible_max = 3.0});
+    if (idler)
+      v.field("radius_m", radius_m, {.unit = "m", .doc = "idler radius (to the track's inner face)", .min = 0.0,
+                                     .max = 10.0, .min_open = true, .required = true, .plausible_min = 0.05,
+                                     .plausible_max = 1.5});
+  }
+};
+struct Idler : EndWheel {
+  template <class V>
+  void visit(V& v) { EndWheel::visit(v, true); }
+};
+struct SprocketAxle : EndWheel {
+  template <class V>
+  void visit(V& v) { EndWheel::visit(v, false); }
+};
+
+// What only the ride model (model: ride) needs besides the rest of the vehicle: the road wheels' own
+// mass and size, the suspension's travel stops, and where idler and sprocket sit. The ride model takes
+// the rest (half mass, pitch inertia, per-wheel springs and dampers, wheel positions, shoes) from the
+// vehicle's other groups (docs/ride.md, "One vehicle file").
+struct RideGear {
+  double road_wheel_mass_kg = std::nan("");
+  double road_wheel_radius_m = std::nan("");
+  double jounce_travel_m = std::nan("");
+  double rebound_travel_m = std::nan("");
+  double stop_stiffness_ratio = 10.0;
+  double max_sinkage_m = 0.0;  // 0: the vehicle's ground_clearance_m
+  Idler idler;
+  SprocketAxle sprocket;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("road_wheel_mass_kg", road_wheel_mass_kg,
+            {.unit = "kg", .doc = "unsprung mass per road wheel (wheel, arm share, hub)", .min = 0.0, .max = 1e6,
+             .min_open = true, .required = true, .plausible_min = 5.0, .plausible_max = 2000.0});
+    v.field("road_wheel_radius_m", road_wheel_radius_m,
+            {.unit = "m", .doc = "road-wheel radius (to the track's inner face)", .min = 0.0, .max = 10.0,
+             .min_open = true, .required = true, .plausible_min = 0.05, .plausible_max = 1.0});
+    v.field("jounce_travel_m", jounce_travel_m,
+            {.unit = "m", .doc = "upward wheel travel from the design position to the bump (jounce) stop", .min = 0.0,
+             .max = 10.0, .min_open = true, .required = true, .plausible_min = 0.02, .plausible_max = 1.0});
+    v.field("rebound_travel_m", rebound_travel_m,
+            {.unit = "m", .doc = "downward wheel travel from the design position to the rebound stop", .min = 0.0,
+             .max = 10.0, .min_open = true, .required = true, .plausible_min = 0.02, .plausible_max = 1.0});
+    v.field("stop_stiffness_ratio", stop_stiffness_ratio,
+            {.doc = "rate of each travel stop as a multiple of the wheel's spring rate", .min = 0.0, .max = 1e4,
+             .min_open = true, .plausible_min = 2.0, .plausible_max = 100.0});
+    v.field("max_sinkage_m", max_sinkage_m,
+            {.unit = "m", .doc = "sinkage at which the ride model calls the vehicle immobilised (0 = ground_clearance_m)",
+             .min = 0.0, .max = 100.0, .plausible_min = 0.02, .plausible_max = 2.0, .zero_is_unset = true});
+    v.group("idler", idler, "the idler (the track's end wheel that is not the sprocket)");
+    v.group("sprocket", sprocket, "the drive sprocket's axle (its radius is track.sprocket_radius_m)");
+  }
+};
+
 struct Vehicle {
   std::string name;
   std::string source;  // where the numbers come from
@@ -142,6 +212,7 @@ struct Vehicle {
   Track track;
   Driveline driveline;
   std::optional<Suspension> suspension;
+  std::optional<RideGear> ride;
 
   template <class V>
   void visit(V& v) {
@@ -157,7 +228,9 @@ struct Vehicle {
     v.group("cog", cog, "centre of gravity");
     v.group("track", track, "one track (both tracks are alike)");
     v.group("driveline", driveline, "driveline and steering transmission");
-    v.optional_group("suspension", suspension, "hull-track spring-dampers (transient load_transfer: suspension)");
+    v.optional_group("suspension", suspension, "hull-track spring-dampers (transient load_transfer: suspension; "
+                                               "the ride model's per-wheel springs and pitch inertia)");
+    v.optional_group("ride", ride, "road wheels, travel stops, idler and sprocket axles: required by model ride");
   }
   void check(const schema::Context& ctx) const;
 

@@ -1,6 +1,7 @@
 #pragma once
 // A `model: ride` scenario file (the analysis layer: it names the integrator options).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,8 @@ struct RideScenario {
     v.field("description", description, {.doc = "what the scenario shows"});
     v.field("model", model, {.doc = "transient model: ride"});
     v.field("vehicle", vehicle_file,
-            {.doc = "ride vehicle YAML file, relative to this file, or its fields inline (a mapping)", .required = true,
+            {.doc = "vehicle YAML file (with its `ride` group; or the older half-vehicle format), relative to this file, "
+                    "or its fields inline (a mapping)", .required = true,
              .or_mapping = true});
     v.field("duration_s", duration_s, {.unit = "s", .doc = "simulated time", .min = 0.0, .max = 1e5, .min_open = true});
     v.group("ground", ground, "soil and road");
@@ -53,6 +55,7 @@ struct PreparedRide {
   RideScenario scenario;
   std::string file;
   std::shared_ptr<const RideModel> model;
+  std::optional<Vehicle> full_vehicle;  // when the scenario names a vehicle file every model reads
   sim::SimulationOptions options;
 };
 PreparedRide prepare_ride(const io::Document& scenario, const std::vector<std::string>& overrides = {});

@@ -35,21 +35,136 @@ void RideVehicle::check(const schema::Context& ctx) const {
                fmt::format("expected positions increasing rear to front, more than one shoe pitch ({:g} m) apart",
                            shoe_pitch_m));
   }
-  if (!(sprocket_x_m < a.front() - 0.01))
-    ctx.fail("sprocket_x_m", fmt::format("expected the sprocket behind the rear road wheel (< {:g} m), got {:g}",
-                                         a.front(), sprocket_x_m));
-  if (!(idler_x_m > a.back() + 0.01))
-    ctx.fail("idler_x_m",
-             fmt::format("expected the idler ahead of the front road wheel (> {:g} m), got {:g}", a.back(), idler_x_m));
+  const bool rear_drive = sprocket == SprocketPosition::Rear;
+  const char* behind = rear_drive ? "sprocket_x_m" : "idler_x_m";
+  const char* ahead = rear_drive ? "idler_x_m" : "sprocket_x_m";
+  const End r = rear_end(), f = front_end();
+  if (!(r.x_m < a.front() - 0.01))
+    ctx.fail(behind, fmt::format("expected the {} behind the rear road wheel (< {:g} m), got {:g}",
+                                 rear_drive ? "sprocket" : "idler", a.front(), r.x_m));
+  if (!(f.x_m > a.back() + 0.01))
+    ctx.fail(ahead, fmt::format("expected the {} ahead of the front road wheel (> {:g} m), got {:g}",
+                                rear_drive ? "idler" : "sprocket", a.back(), f.x_m));
   // The track between sprocket and idler is held shoe by shoe: bound the count before anything is sized.
-  const double shoes = (idler_x_m - sprocket_x_m) / shoe_pitch_m;
+  const double shoes = (f.x_m - r.x_m) / shoe_pitch_m;
   if (!(shoes <= 10000.0))
     ctx.fail("shoe_pitch_m", fmt::format("a track of {:g} m from sprocket to idler in shoes of {:g} m gives {:.3g} shoes, more "
                                          "than 10000",
-                                         idler_x_m - sprocket_x_m, shoe_pitch_m, shoes));
+                                         f.x_m - r.x_m, shoe_pitch_m, shoes));
   if (!(hull_mass_kg() > 0.0))
     ctx.fail("road_wheel_mass_kg", fmt::format("expected the road wheels ({} x {:g} kg) lighter than half_vehicle_mass_kg",
                                                a.size(), road_wheel_mass_kg));
+}
+
+// ---------------------------------------------------------------- the half vehicle from the vehicle file
+
+namespace {
+// Axle x (from the contact centre) of an end wheel whose free span leaves the end road wheel (centre at
+// x_w, height r_w: at the design position on flat ground) at angle alpha to the ground and is tangent to
+// the end wheel (radius r_e, axle height h) from below: the lower common tangent of the two circles
+// rising at alpha gives (x_e - x_w) sin(alpha) - (h - r_w) cos(alpha) = -(r_e - r_w).
+double end_wheel_x(double x_w, double r_w, double h, double r_e, double alpha_deg, double outward) {
+  const double a = alpha_deg * std::numbers::pi / 180.0;
+  return x_w + outward * ((h - r_w) * std::cos(a) - (r_e - r_w)) / std::sin(a);
+}
+}  // namespace
+
+RideVehicle half_vehicle(const Vehicle& vehicle) {
+  if (!vehicle.ride)
+    throw ConfigError({}, "ride",
+                      "missing: the ride model (model: ride) needs the vehicle's `ride` group (road-wheel mass and "
+                      "radius, jounce and rebound travel, idler and sprocket axles; `trackdyn schema vehicle`, docs/ride.md)");
+  if (!vehicle.suspension)
+    throw ConfigError({}, "suspension",
+                      "missing: the ride model (model: ride) takes the per-wheel spring and damper (heave rates / road "
+                      "wheels) and the pitch inertia (pitch_radius_of_gyration_m) from the vehicle's `suspension` group");
+  if (!vehicle.track.running_gear)
+    throw ConfigError({}, "track.running_gear",
+                      "missing: the ride model (model: ride) takes the shoe pitch, pretension and sprocket position from "
+                      "`track.running_gear`");
+  if (!(vehicle.track.shoe_width_m > 0.0))
+    throw ConfigError({}, "track.shoe_width_m", "expected a shoe width > 0 m: required by the ride model (model: ride)");
+  const RideGear& g = *vehicle.ride;
+  const Suspension& su = *vehicle.suspension;
+  const RunningGear& rg = *vehicle.track.running_gear;
+  const Track& tr = vehicle.track;
+  RideVehicle h;
+  h.derived_from_vehicle_file = true;
+  h.name = vehicle.name.empty() ? "half vehicle" : vehicle.name + " (half vehicle)";
+  h.source = vehicle.source;
+  h.half_vehicle_mass_kg = 0.5 * vehicle.mass_kg;
+  h.pitch_inertia_kgm2 = h.half_vehicle_mass_kg * su.pitch_radius_of_gyration_m * su.pitch_radius_of_gyration_m;
+  h.road_wheel_mass_kg = g.road_wheel_mass_kg;
+  h.road_wheel_radius_m = g.road_wheel_radius_m;
+  const std::vector<double> at = tr.wheel_positions();  // from the contact centre, rear to front
+  const double n = static_cast<double>(at.size());
+  h.road_wheel_x_m.clear();
+  for (double a : at) h.road_wheel_x_m.push_back(a - vehicle.cog.x_m);
+  if (!(vehicle.cog.height_m > g.road_wheel_radius_m))
+    throw ConfigError({}, "ride.road_wheel_radius_m",
+                      fmt::format("expected the road-wheel axles ({:g} m above the ground) below the CoG (cog.height_m = "
+                                  "{:g} m)",
+                                  g.road_wheel_radius_m, vehicle.cog.height_m));
+  h.road_wheel_axle_below_cog_m = vehicle.cog.height_m - g.road_wheel_radius_m;
+  h.suspension_stiffness_N_per_m = su.heave_stiffness_N_per_m / n;
+  h.suspension_damping_Ns_per_m = su.heave_damping_Ns_per_m / n;
+  h.suspension_travel_m = g.jounce_travel_m;
+  h.rebound_travel_m = g.rebound_travel_m;
+  h.stop_stiffness_ratio = g.stop_stiffness_ratio;
+  h.sprocket = rg.sprocket;
+  const bool rear_drive = rg.sprocket == SprocketPosition::Rear;
+  // End wheels: x given, or from the track angle at that end (front_/rear_track_angle_deg).
+  auto end_x = [&](const EndWheel& e, double r_e, bool front, const std::string& group) {
+    if (std::isfinite(e.x_m)) return e.x_m - vehicle.cog.x_m;
+    const double angle = front ? tr.front_track_angle_deg : tr.rear_track_angle_deg;
+    if (!(angle > 0.0))
+      throw ConfigError({}, "ride." + group + ".x_m",
+                        fmt::format("missing: give the axle position, or track.{}_track_angle_deg > 0 to derive it from "
+                                    "the free span",
+                                    front ? "front" : "rear"));
+    const double xw = front ? at.back() : at.front();
+    return end_wheel_x(xw, g.road_wheel_radius_m, e.axle_height_m, r_e, angle, front ? 1.0 : -1.0) - vehicle.cog.x_m;
+  };
+  h.sprocket_x_m = end_x(g.sprocket, tr.sprocket_radius_m, !rear_drive, "sprocket");
+  h.sprocket_axle_above_cog_m = g.sprocket.axle_height_m - vehicle.cog.height_m;
+  h.sprocket_pitch_radius_m = tr.sprocket_radius_m;
+  h.idler_x_m = end_x(g.idler, g.idler.radius_m, rear_drive, "idler");
+  h.idler_axle_above_cog_m = g.idler.axle_height_m - vehicle.cog.height_m;
+  h.idler_radius_m = g.idler.radius_m;
+  h.track_pretension_N = rg.pretension_N;
+  h.shoe_width_m = tr.shoe_width_m;
+  h.shoe_pitch_m = rg.shoe_pitch_m;
+  if (g.max_sinkage_m > 0.0) h.max_sinkage_m = g.max_sinkage_m;
+  else if (vehicle.ground_clearance_m) h.max_sinkage_m = *vehicle.ground_clearance_m;
+  else
+    throw ConfigError({}, "ride.max_sinkage_m",
+                      "missing: give ride.max_sinkage_m or the vehicle's ground_clearance_m (the sinkage at which the "
+                      "ride model calls the vehicle immobilised)");
+  // The derived half vehicle's own checks, named as the vehicle file's fields.
+  try {
+    schema::validate(h);
+  } catch (const ConfigError& e) {
+    static const std::pair<std::string_view, std::string_view> kWhere[] = {
+        {"sprocket_x_m", "ride.sprocket.x_m"},          {"idler_x_m", "ride.idler.x_m"},
+        {"road_wheel_x_m", "track.road_wheels.positions_m"}, {"road_wheel_mass_kg", "ride.road_wheel_mass_kg"},
+        {"shoe_pitch_m", "track.running_gear.shoe_pitch_m"}};
+    for (const auto& [from, to] : kWhere)
+      if (e.field().rfind(from, 0) == 0)
+        throw ConfigError({}, std::string(to) + e.field().substr(from.size()),
+                          e.problem() + " (in the half vehicle derived for the ride model)");
+    throw ConfigError({}, e.field(), e.problem() + " (in the half vehicle derived for the ride model)");
+  }
+  return h;
+}
+
+RideVehicle::End RideVehicle::rear_end() const {
+  if (sprocket == SprocketPosition::Rear) return {sprocket_x_m, sprocket_axle_above_cog_m, sprocket_pitch_radius_m};
+  return {idler_x_m, idler_axle_above_cog_m, idler_radius_m};
+}
+
+RideVehicle::End RideVehicle::front_end() const {
+  if (sprocket == SprocketPosition::Rear) return {idler_x_m, idler_axle_above_cog_m, idler_radius_m};
+  return {sprocket_x_m, sprocket_axle_above_cog_m, sprocket_pitch_radius_m};
 }
 
 double RideDrive::sprocket_speed(double t) const {
@@ -86,11 +201,16 @@ RideModel::RideModel(RideSetup setup) : s_(std::move(setup)) {
   nw_ = v.road_wheel_x_m.size();
   m_h_ = v.hull_mass_kg();
   free_length_ = m_h_ * kG / (static_cast<double>(nw_) * v.suspension_stiffness_N_per_m);
+  rear_ = v.rear_end();
+  front_ = v.front_end();
+  k_stop_ = v.stop_stiffness_ratio * v.suspension_stiffness_N_per_m;
+  jounce_ = v.suspension_travel_m;
+  rebound_ = v.rebound_travel_m > 0.0 ? v.rebound_travel_m : std::numeric_limits<double>::infinity();
 
   // Terrain grid over the whole run (the motion is prescribed, so its extent is known).
   const double dx = s_.sample_spacing_m;
-  grid_x0_ = v.sprocket_x_m - 2.0;
-  const double x1 = distance_bound(s_.duration_s) + v.idler_x_m + 2.0;
+  grid_x0_ = rear_.x_m - 2.0;
+  const double x1 = distance_bound(s_.duration_s) + front_.x_m + 2.0;
   const double points = std::ceil((x1 - grid_x0_) / dx) + 2.0;  // a double first: no integer may overflow
   if (!(points <= 50e6))
     throw ConfigError({}, "ground.sample_spacing_m",
@@ -136,6 +256,10 @@ RideModel::RideModel(RideSetup setup) : s_(std::move(setup)) {
   for (std::size_t k = 1; k <= nw_; ++k)
     outputs_.push_back({fmt::format("wheel_{}_shoe_pressure_Pa", k), "Pa",
                         fmt::format("peak of the linear pressure under the shoe beneath road wheel {}", k)});
+  for (std::size_t k = 1; k <= nw_; ++k)
+    outputs_.push_back({fmt::format("wheel_{}_travel_m", k), "m",
+                        fmt::format("suspension travel of road wheel {} from the design position, + up (jounce)", k)});
+  outputs_.push_back({"stop_force_N", "N", "sum of the force magnitudes in the jounce and rebound stops"});
   solve_static();
 }
 
@@ -148,7 +272,7 @@ std::unique_ptr<sim::ModelData> RideModel::make_data() const {
   d->inputs.clear();
   d->grid = TerrainGrid(grid_x0_, s_.sample_spacing_m, road_h_);
   const auto& v = s_.vehicle;
-  const auto shoes = static_cast<std::size_t>(std::ceil((v.idler_x_m - v.sprocket_x_m) / v.shoe_pitch_m)) + 4;
+  const auto shoes = static_cast<std::size_t>(std::ceil((front_.x_m - rear_.x_m) / v.shoe_pitch_m)) + 4;
   d->shoe_N.assign(shoes, 0.0);
   d->shoe_M.assign(shoes, 0.0);
   d->shoe_shear.assign(shoes, 0.0);
@@ -160,6 +284,7 @@ std::unique_ptr<sim::ModelData> RideModel::make_data() const {
   d->f.wheel_track_force.assign(nw_, 0.0);
   d->f.wheel_susp_force.assign(nw_, 0.0);
   d->f.wheel_sinkage.assign(nw_, 0.0);
+  d->f.wheel_travel.assign(nw_, 0.0);
   d->f.wheel_shoe_pressure.assign(nw_, 0.0);
   if (!zmax_static_.empty()) d->grid.set_max_sinkage_values(zmax_static_);
   return d;
@@ -169,14 +294,14 @@ void RideModel::node_geometry(double t, std::span<const double> x, RideData& d) 
   const auto& v = s_.vehicle;
   (void)t;
   const double X = x[kD], Z = x[kZ], th = x[kTheta];
-  d.node_x[0] = X + v.sprocket_x_m;
-  d.node_z[0] = Z + v.sprocket_axle_above_cog_m + v.sprocket_x_m * th - v.sprocket_pitch_radius_m;
+  d.node_x[0] = X + rear_.x_m;
+  d.node_z[0] = Z + rear_.above_cog_m + rear_.x_m * th - rear_.radius_m;
   for (std::size_t i = 0; i < nw_; ++i) {
     d.node_x[i + 1] = X + v.road_wheel_x_m[i];
     d.node_z[i + 1] = x[kWheels + i] - v.road_wheel_radius_m;
   }
-  d.node_x[nw_ + 1] = X + v.idler_x_m;
-  d.node_z[nw_ + 1] = Z + v.idler_axle_above_cog_m + v.idler_x_m * th - v.idler_radius_m;
+  d.node_x[nw_ + 1] = X + front_.x_m;
+  d.node_z[nw_ + 1] = Z + front_.above_cog_m + front_.x_m * th - front_.radius_m;
 }
 
 void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideForces& f) const {
@@ -196,8 +321,9 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
   if (!ok) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     f.hull_force_z = f.hull_moment = f.thrust = f.compaction_resistance = f.soil_normal_total = nan;
-    f.sprocket_force_z = f.idler_force_z = f.max_sinkage = nan;
+    f.sprocket_force_z = f.idler_force_z = f.max_sinkage = f.stop_force = nan;
     std::fill(f.wheel_track_force.begin(), f.wheel_track_force.end(), nan);
+    std::fill(f.wheel_travel.begin(), f.wheel_travel.end(), nan);
     std::fill(f.wheel_susp_force.begin(), f.wheel_susp_force.end(), nan);
     std::fill(f.wheel_sinkage.begin(), f.wheel_sinkage.end(), nan);
     f.shoe_phase = 0.0;
@@ -319,12 +445,20 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
 
   // Suspension.
   const double Z = x[kZ], th = x[kTheta], vz = x[kVz], w = x[kW];
-  double Fz = 0.0, M = 0.0;
+  // Travel stops: linear springs of rate k_stop beyond the jounce and rebound travels (from the design
+  // position, where gap = 0 and the spring carries hull weight / wheel count).
+  double Fz = 0.0, M = 0.0, stops = 0.0;
   for (std::size_t i = 0; i < nw_; ++i) {
     const double a = v.road_wheel_x_m[i];
     const double gap = (Z - v.road_wheel_axle_below_cog_m + a * th) - x[kWheels + i];
     const double gap_rate = vz + a * w - x[kWheels + nw_ + i];
-    const double Fs = v.suspension_stiffness_N_per_m * (free_length_ - gap) - v.suspension_damping_Ns_per_m * gap_rate;
+    double Fs = v.suspension_stiffness_N_per_m * (free_length_ - gap) - v.suspension_damping_Ns_per_m * gap_rate;
+    double Fstop = 0.0;
+    if (-gap > jounce_) Fstop = k_stop_ * (-gap - jounce_);
+    else if (gap > rebound_) Fstop = -k_stop_ * (gap - rebound_);
+    Fs += Fstop;
+    stops += std::abs(Fstop);
+    f.wheel_travel[i] = -gap;
     f.wheel_susp_force[i] = Fs;
     f.wheel_track_force[i] = d.node_F[i + 1];
     f.wheel_sinkage[i] = g.height(d.node_x[i + 1]) - d.node_z[i + 1];
@@ -334,21 +468,23 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
   // Track on sprocket and idler: vertical node forces at their x, horizontal span pulls at their rims.
   const double FS = d.node_F[0], FI = d.node_F[K - 1];
   Fz += FS + FI;
-  M += v.sprocket_x_m * FS + v.idler_x_m * FI;
+  M += rear_.x_m * FS + front_.x_m * FI;
   {
     const double dx = d.node_x[1] - d.node_x[0], dz = d.node_z[1] - d.node_z[0];
     const double Fx = d.span_T[0] * dx / std::hypot(dx, dz);  // forward
-    M -= (v.sprocket_axle_above_cog_m - v.sprocket_pitch_radius_m) * Fx;
+    M -= (rear_.above_cog_m - rear_.radius_m) * Fx;
   }
   {
     const double dx = d.node_x[K - 1] - d.node_x[K - 2], dz = d.node_z[K - 1] - d.node_z[K - 2];
     const double Fx = -d.span_T[K - 2] * dx / std::hypot(dx, dz);  // rearward
-    M -= (v.idler_axle_above_cog_m - v.idler_radius_m) * Fx;
+    M -= (front_.above_cog_m - front_.radius_m) * Fx;
   }
   f.hull_force_z = Fz;
   f.hull_moment = M;
-  f.sprocket_force_z = FS;
-  f.idler_force_z = FI;
+  const bool rear_drive = v.sprocket == SprocketPosition::Rear;
+  f.sprocket_force_z = rear_drive ? FS : FI;
+  f.idler_force_z = rear_drive ? FI : FS;
+  f.stop_force = stops;
   f.thrust = thrust;
   f.compaction_resistance = compaction;
   f.soil_normal_total = normal_total;
@@ -407,12 +543,21 @@ void RideModel::solve_static() {
   Eigen::VectorXd rhs(static_cast<long>(n));
   // Newton on virgin soil, then again with the memory the static sinkage leaves (so that the state is an
   // equilibrium of the model as it runs: memory interpolated between grid points).
+  // Converged at a residual of 1e-7 of the weight; where the residual has a small jump near the root (the
+  // memory's interpolation between grid points under a shoe), the best point within 1e-3 of the weight
+  // (a wheel force 0.1 % of the weight away from balance) is taken.
   for (int pass = 0; pass < 3; ++pass) {
     bool ok = false;
+    double best = std::numeric_limits<double>::infinity();
+    std::vector<double> x_best = x;
     for (int it = 0; it < 100; ++it) {
       residual(x, r);
       double rmax = 0.0;
       for (double e : r) rmax = std::max(rmax, std::abs(e));
+      if (rmax < best) {
+        best = rmax;
+        x_best = x;
+      }
       if (rmax < 1e-7 * W) {
         ok = true;
         break;
@@ -431,7 +576,22 @@ void RideModel::solve_static() {
       const double limit = 0.01;  // m (or rad): damped Newton
       if (!std::isfinite(big)) break;
       if (big > limit) step *= limit / big;
-      for (std::size_t u = 0; u < n; ++u) unknown(u) += step[static_cast<long>(u)];
+      // Backtracking: the residual has kinks (where the sinkage meets the soil's memory, which is where
+      // the second pass's equilibrium lies), across which a full step can cycle; halve until it falls.
+      std::vector<double> keep(n);
+      for (std::size_t u = 0; u < n; ++u) keep[u] = unknown(u);
+      for (int half = 0; half < 30; ++half) {
+        for (std::size_t u = 0; u < n; ++u) unknown(u) = keep[u] + step[static_cast<long>(u)];
+        residual(x, r2);
+        double r2max = 0.0;
+        for (double e : r2) r2max = std::max(r2max, std::abs(e));
+        if (r2max < rmax) break;
+        step *= 0.5;
+      }
+    }
+    if (!ok && best < 1e-3 * W) {
+      x = x_best;
+      ok = true;
     }
     if (!ok) {
       no_equilibrium_ = "no static equilibrium of this vehicle on this soil: the static sinkage does not converge "
@@ -500,6 +660,11 @@ void RideModel::outputs(double t, std::span<const double> x, int mode, sim::Mode
   for (std::size_t k = 0; k < nw_; ++k) y[o++] = f.wheel_track_force[nw_ - 1 - k];
   for (std::size_t k = 0; k < nw_; ++k) y[o++] = f.wheel_sinkage[nw_ - 1 - k];
   const double p = v.shoe_pitch_m;
+  const std::size_t o_pressure = o;
+  o += nw_;
+  for (std::size_t k = 0; k < nw_; ++k) y[o++] = f.wheel_travel[nw_ - 1 - k];
+  y[o++] = f.stop_force;
+  o = o_pressure;
   for (std::size_t k = 0; k < nw_; ++k) {
     const std::size_t i = nw_ - 1 - k;
     const double xn = d.node_x[i + 1];
@@ -518,22 +683,14 @@ void RideModel::outputs(double t, std::span<const double> x, int mode, sim::Mode
   }
 }
 
+// Immobilised when a road wheel sinks beyond max_sinkage_m. Travel beyond the jounce and rebound
+// stops is not a verdict: the stops carry it (stop_force_N).
 void RideModel::monitor(double t, std::span<const double> x, int /*mode*/, sim::ModelData& data, sim::Verdict& verdict) const {
   auto& d = static_cast<RideData&>(data);
   const auto& v = s_.vehicle;
   node_geometry(t, x, d);
-  double sink = 0.0, travel = 0.0;
-  std::size_t worst = 0;
-  for (std::size_t i = 0; i < nw_; ++i) {
-    sink = std::max(sink, d.grid.height(d.node_x[i + 1]) - d.node_z[i + 1]);
-    const double a = v.road_wheel_x_m[i];
-    const double gap = (x[kZ] - v.road_wheel_axle_below_cog_m + a * x[kTheta]) - x[kWheels + i];
-    const double gap0 = (x_static_[kZ] - v.road_wheel_axle_below_cog_m + a * x_static_[kTheta]) - x_static_[kWheels + i];
-    if (gap0 - gap > travel) {
-      travel = gap0 - gap;
-      worst = i;
-    }
-  }
+  double sink = 0.0;
+  for (std::size_t i = 0; i < nw_; ++i) sink = std::max(sink, d.grid.height(d.node_x[i + 1]) - d.node_z[i + 1]);
   verdict.indicator = "max_wheel_sinkage_m";
   verdict.indicator_max = std::max(verdict.indicator_max, sink);
   if (verdict.unstable) return;
@@ -542,12 +699,6 @@ void RideModel::monitor(double t, std::span<const double> x, int /*mode*/, sim::
     verdict.since_s = t;
     verdict.reason = fmt::format("vehicle immobilised: road-wheel sinkage {:.3f} m exceeds max_sinkage_m {:g} m", sink,
                                  v.max_sinkage_m);
-  } else if (travel > v.suspension_travel_m) {
-    verdict.unstable = true;
-    verdict.since_s = t;
-    verdict.reason = fmt::format("hull bottoms: suspension of road wheel {} (1 = front) compressed {:.3f} m beyond its "
-                                 "static position, more than its travel {:g} m",
-                                 nw_ - worst, travel, v.suspension_travel_m);
   }
 }
 
@@ -567,17 +718,23 @@ std::string RideModel::describe_state(std::span<const double> x, int /*mode*/) c
 std::vector<sim::TimeScale> RideModel::time_scales() const {
   const auto& v = s_.vehicle;
   const double k = v.suspension_stiffness_N_per_m, c = v.suspension_damping_Ns_per_m, mw = v.road_wheel_mass_kg;
+  const double n = static_cast<double>(nw_);
+  // Named as the file the user wrote names them: the vehicle file's heave rates (per wheel: / n) or the
+  // half-vehicle file's per-wheel rates.
+  const bool full = v.derived_from_vehicle_file;
+  const std::string spring = full ? fmt::format("vehicle suspension.heave_stiffness_N_per_m = {:g} N/m / {} wheels", k * n, nw_)
+                                  : fmt::format("vehicle suspension_stiffness_N_per_m = {:g} N/m", k);
+  const std::string damper = full ? fmt::format("vehicle suspension.heave_damping_Ns_per_m = {:g} N s/m / {} wheels", c * n, nw_)
+                                  : fmt::format("vehicle suspension_damping_Ns_per_m = {:g} N s/m", c);
+  const std::string wheel = fmt::format("{} = {:g} kg", full ? "ride.road_wheel_mass_kg" : "road_wheel_mass_kg", mw);
+  const std::string ratio = full ? "ride.stop_stiffness_ratio" : "stop_stiffness_ratio";
   std::vector<sim::TimeScale> out;
-  out.push_back({std::sqrt(mw / k), fmt::format("vehicle suspension_stiffness_N_per_m = {:g} N/m on road_wheel_mass_kg = "
-                                                "{:g} kg (wheel hop)",
-                                                k, mw)});
-  if (c > 0.0)
-    out.push_back({mw / c, fmt::format("vehicle suspension_damping_Ns_per_m = {:g} N s/m on road_wheel_mass_kg = {:g} kg",
-                                       c, mw)});
-  out.push_back({std::sqrt(m_h_ / (static_cast<double>(nw_) * k)),
-                 fmt::format("vehicle suspension_stiffness_N_per_m = {:g} N/m x {} wheels under the hull mass {:g} kg "
-                             "(heave)",
-                             k, nw_, m_h_)});
+  out.push_back({std::sqrt(mw / k), fmt::format("{} on {} (wheel hop)", spring, wheel)});
+  if (c > 0.0) out.push_back({mw / c, fmt::format("{} on {}", damper, wheel)});
+  out.push_back({std::sqrt(mw / ((1.0 + v.stop_stiffness_ratio) * k)),
+                 fmt::format("vehicle {} = {:g} x the spring rate ({}) on {} (wheel on its travel stop)", ratio,
+                             v.stop_stiffness_ratio, spring, wheel)});
+  out.push_back({std::sqrt(m_h_ / (n * k)), fmt::format("{} x {} wheels under the hull mass {:g} kg (heave)", spring, nw_, m_h_)});
   return out;
 }
 

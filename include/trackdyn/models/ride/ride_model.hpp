@@ -12,13 +12,15 @@
 #include <vector>
 
 #include "trackdyn/core/model.hpp"
+#include "trackdyn/core/vehicle.hpp"
 #include "trackdyn/terrain/road_profile.hpp"
 #include "trackdyn/terrain/soil.hpp"
 #include "trackdyn/terrain/terrain_memory.hpp"
 
 namespace trackdyn::soft {
 
-// The vehicle of a ride run (Li & Tang 2015, Table 1; other values marked assumed in the file).
+// The half vehicle (one track side) of a ride run. Derived from the full vehicle file by half_vehicle()
+// (docs/ride.md, "One vehicle file"); the older half-vehicle file format is still read.
 struct RideVehicle {
   std::string name, source;
   double half_vehicle_mass_kg = 20000.0;
@@ -30,12 +32,16 @@ struct RideVehicle {
   double suspension_stiffness_N_per_m = 170e3;
   double suspension_damping_Ns_per_m = 5e3;
   double suspension_travel_m = 0.30;
+  double rebound_travel_m = 0.0;  // 0: no rebound stop
+  double stop_stiffness_ratio = 10.0;
+  SprocketPosition sprocket = SprocketPosition::Rear;
   double idler_x_m = 3.15, idler_axle_above_cog_m = 0.10, idler_radius_m = 0.20;
   double sprocket_x_m = -3.15, sprocket_axle_above_cog_m = 0.10, sprocket_pitch_radius_m = 0.25;
   double track_pretension_N = 40e3;
   double shoe_width_m = 0.464;
   double shoe_pitch_m = 0.153;
   double max_sinkage_m = 0.20;
+  bool derived_from_vehicle_file = false;  // not a field: set by half_vehicle(), names parameters in messages
 
   template <class V>
   void visit(V& v) {
@@ -57,13 +63,21 @@ struct RideVehicle {
     v.field("suspension_damping_Ns_per_m", suspension_damping_Ns_per_m,
             {.unit = "N s/m", .doc = "damping per road wheel", .min = 0.0});
     v.field("suspension_travel_m", suspension_travel_m,
-            {.unit = "m", .doc = "jounce travel from the static position before the hull bottoms (verdict)", .min = 0.0,
+            {.unit = "m", .doc = "jounce travel: upward wheel travel from the design position to the bump stop", .min = 0.0,
+             .max = 10.0, .min_open = true});
+    v.field("rebound_travel_m", rebound_travel_m,
+            {.unit = "m", .doc = "downward wheel travel from the design position to the rebound stop (0 = no rebound stop)",
+             .min = 0.0, .max = 10.0, .zero_is_unset = true});
+    v.field("stop_stiffness_ratio", stop_stiffness_ratio,
+            {.doc = "rate of each travel stop as a multiple of the wheel's spring rate", .min = 0.0, .max = 1e4,
              .min_open = true});
-    v.field("idler_x_m", idler_x_m, {.unit = "m", .doc = "front idler axle from the CoG, + forward", .min = -1e3, .max = 1e3});
-    v.field("idler_axle_above_cog_m", idler_axle_above_cog_m, {.unit = "m", .doc = "front idler axle above the CoG"});
-    v.field("idler_radius_m", idler_radius_m, {.unit = "m", .doc = "front idler radius", .min = 0.0, .min_open = true});
+    v.choice("sprocket", sprocket, {{"rear", SprocketPosition::Rear}, {"front", SprocketPosition::Front}},
+             {.doc = "drive sprocket at the rear (idler at the front) or at the front (idler at the rear)"});
+    v.field("idler_x_m", idler_x_m, {.unit = "m", .doc = "idler axle from the CoG, + forward", .min = -1e3, .max = 1e3});
+    v.field("idler_axle_above_cog_m", idler_axle_above_cog_m, {.unit = "m", .doc = "idler axle above the CoG"});
+    v.field("idler_radius_m", idler_radius_m, {.unit = "m", .doc = "idler radius", .min = 0.0, .min_open = true});
     v.field("sprocket_x_m", sprocket_x_m,
-            {.unit = "m", .doc = "(rear) driving sprocket axle from the CoG, + forward", .min = -1e3, .max = 1e3});
+            {.unit = "m", .doc = "driving sprocket axle from the CoG, + forward", .min = -1e3, .max = 1e3});
     v.field("sprocket_axle_above_cog_m", sprocket_axle_above_cog_m, {.unit = "m", .doc = "sprocket axle above the CoG"});
     v.field("sprocket_pitch_radius_m", sprocket_pitch_radius_m,
             {.unit = "m", .doc = "sprocket pitch radius (track speed = radius x sprocket speed)", .min = 0.0, .min_open = true});
@@ -75,7 +89,19 @@ struct RideVehicle {
   }
   void check(const schema::Context& ctx) const;
   double hull_mass_kg() const { return half_vehicle_mass_kg - road_wheel_mass_kg * static_cast<double>(road_wheel_x_m.size()); }
+  // The track's end wheels, rear and front (sprocket or idler): axle from the CoG (+ forward), above it, radius.
+  struct End {
+    double x_m, above_cog_m, radius_m;
+  };
+  End rear_end() const;
+  End front_end() const;
 };
+
+// The half vehicle of the ride model from the vehicle file every model reads: half the mass, pitch
+// inertia (m/2) k_pitch^2 and per-wheel spring and damper (heave rate / wheel count) from `suspension`,
+// wheel positions from `track.road_wheels` (relative to the CoG), shoes from `track.running_gear`, and
+// what only the ride model needs from `ride`. ConfigError names the vehicle file's field (file empty).
+RideVehicle half_vehicle(const Vehicle& vehicle);
 
 // Sprocket speed: RecurDyn/ADAMS cubic STEP from 0 at t = 0 to omega_max at ramp_time, then constant.
 // Slip: `dynamic` (default) integrates the forward motion of the half vehicle under soil thrust minus
@@ -158,6 +184,8 @@ struct RideForces {
   std::vector<double> wheel_track_force;     // on each wheel from the track (up), rear to front
   std::vector<double> wheel_susp_force;      // spring+damper (compression +), rear to front
   std::vector<double> wheel_sinkage;         // at each wheel's track node
+  std::vector<double> wheel_travel;          // up from the design position (jounce +), rear to front
+  double stop_force = 0;                     // sum of the travel stops' force magnitudes
   std::vector<double> wheel_shoe_pressure;   // largest pressure of the shoe under the wheel
   double idler_force_z = 0, sprocket_force_z = 0;
   double thrust = 0, compaction_resistance = 0, soil_normal_total = 0;
@@ -212,6 +240,8 @@ class RideModel final : public sim::Model {
   SoilLaw law_;
   std::size_t nw_ = 0;
   double m_h_ = 0, free_length_ = 0;
+  RideVehicle::End rear_{}, front_{};
+  double k_stop_ = 0, jounce_ = 0, rebound_ = 0;  // stop rate N/m, travels m (rebound_ = inf: none)
   double grid_x0_ = 0;
   std::vector<double> road_h_;
   std::vector<double> x_static_, zmax_static_;
