@@ -240,19 +240,43 @@ def test_results_have_attributes_and_dataframes(brake_turn, examples):
 
 # ---------------------------------------------------------------- 8. schema honesty
 
-def test_shoe_width_doc_names_the_model_that_needs_it():
+def test_schema_says_which_choices_require_a_field_or_group(cli):
     s = trackdyn.schema("vehicle")
-    doc = s["track.shoe_width_m"]["doc"]
-    assert "informative" not in doc and "required" in doc and "shear_cells" in doc
+    assert "informative" not in s["track.shoe_width_m"]["doc"]
+    assert s["track.shoe_width_m"]["required_by"] == "required with contact.model shear_cells or soft_soil"
+    assert s["track.running_gear"]["type"] == "group"
+    assert s["track.running_gear"]["required_by"] == "required with contact.model shear_cells or soft_soil"
+    assert s["suspension"]["required_by"] == "required with load_transfer suspension"
+    assert s["yaw_radius_of_gyration_m"]["required_by"] == "required with model planar"
+    assert s["mass_kg"]["required_by"] == ""
+    p = subprocess.run([cli, "schema", "vehicle"], capture_output=True, text=True)
+    row = next(x for x in p.stdout.splitlines() if x.startswith("| `track.shoe_width_m`"))
+    assert "required with contact.model shear_cells or soft_soil" in row
+    assert any(x.startswith("| `suspension` | group |") and "load_transfer suspension" in x for x in p.stdout.splitlines())
 
 
-def test_shoe_width_is_required_by_shear_cells_only_and_the_message_names_it(examples):
+@pytest.mark.parametrize("model", ["shear_cells", "soft_soil"])
+def test_shoe_width_and_running_gear_are_required_by_the_shoe_models_naming_the_model(examples, model):
     m113 = examples / "scenarios/m113_steady_turn.yaml"  # contact: shear_cells
-    with pytest.raises(trackdyn.ConfigError, match=r"shoe_width_m.*required by contact model shear_cells"):
-        trackdyn.load_scenario(m113, {"vehicle.track.shoe_width_m": 0})
-    # the other contact models do not use it: no error for them
+    ov = {"contact.model": model, "soil": "../soils/lete_sand.yaml"} if model == "soft_soil" else {}
+    with pytest.raises(trackdyn.ConfigError,
+                       match=rf"m113.yaml: field 'vehicle.track.shoe_width_m': not given, but required with contact.model {model}"):
+        trackdyn.load_scenario(m113, {**ov, "vehicle.track.shoe_width_m": 0})
+    with pytest.raises(trackdyn.ConfigError) as e:  # the CVR(T) file has no running gear
+        trackdyn.load_scenario(m113, {**ov, "vehicle": "../vehicles/cvrt.yaml", "vehicle.track.shoe_width_m": 0.4})
+    assert "vehicle.track.running_gear" in str(e.value) and f"required with contact.model {model}" in str(e.value)
+    # the other contact models do not use them: no error for them
     r = trackdyn.load_scenario(m113, {"vehicle.track.shoe_width_m": 0, "contact.model": "track_module"})
     assert r["vehicle"]["track"]["shoe_width_m"] == 0.0
+
+
+def test_the_suspension_group_is_required_by_load_transfer_suspension(examples, brake_turn):
+    with pytest.raises(trackdyn.ConfigError,
+                       match=r"field 'vehicle.suspension': missing group, required with load_transfer suspension"):
+        trackdyn.load_scenario(examples / "scenarios/m113_steady_turn.yaml", {"load_transfer": "suspension"})
+    assert trackdyn.load_scenario(brake_turn, {"load_transfer": "suspension"})["vehicle"]["suspension"]  # it has one
+    with pytest.raises(trackdyn.ConfigError, match=r"yaw_radius_of_gyration_m': not given, but required with model planar"):
+        trackdyn.load_scenario(brake_turn, {"vehicle.yaw_radius_of_gyration_m": 0})
 
 
 # ---------------------------------------------------------------- 6. labels that do not lie
@@ -294,3 +318,69 @@ def test_generic_plots_label_with_meanings_not_raw_names():
             {"name": "wheel_2_load_N", "unit": "N", "doc": "force of the track on road wheel 2 (1 = front), + up"}]
     assert "road wheel" in _generic._group_meaning(cols) and "wheel_1_load_N" not in _generic._group_meaning(cols)
     assert _generic._meaning(cols[0]).startswith("force of the track")
+
+
+# ---------------------------------------------------------------- leftovers: steady.json, headers, -q, strict wording
+
+def test_steady_json_lists_the_warnings_of_file_set_and_options(cli, examples, tmp_path):
+    v = tmp_path / "v.yaml"
+    v.write_text((examples / "vehicles/cvrt.yaml").read_text().replace("gauge_m: ", "gauge_m: 1000 # ", 1))
+    p = subprocess.run([cli, "steady", v, "-n", "2", "--speed", "400", "--set", "vehicle.mass_kg=20",
+                        "--out", tmp_path / "o", "-q"], capture_output=True, text=True)
+    assert p.returncode in (0, 3), p.stderr
+    w = json.loads((tmp_path / "o" / "steady.json").read_text())["warnings"]
+    assert any("track.gauge_m" in x and "1000" in x for x in w)       # the file's value
+    assert any("mass_kg" in x and "(--set)" in x for x in w)           # an override
+    assert any("--speed" in x for x in w)                              # an option
+    assert len(w) == 3, w                                              # each once, none repeated as (--set)
+    assert p.stderr.count("warning:") == 3, p.stderr
+    clean = subprocess.run([cli, "steady", examples / "vehicles/cvrt.yaml", "-n", "2", "--out", tmp_path / "c", "-q"],
+                           capture_output=True, text=True)
+    assert clean.returncode == 0 and json.loads((tmp_path / "c" / "steady.json").read_text())["warnings"] == []
+    strict = subprocess.run([cli, "--strict", "steady", v, "-n", "2", "--out", tmp_path / "s", "-q"],
+                            capture_output=True, text=True)
+    assert strict.returncode == 2 and "track.gauge_m" in strict.stderr and "with --strict" in strict.stderr
+    assert not (tmp_path / "s").exists() or not any((tmp_path / "s").iterdir())
+
+
+def test_run_header_shows_the_overrides(cli, brake_turn):
+    p = subprocess.run([cli, "run", brake_turn, "--set", "drive.cletrac.brake_factor=1.5", "--set", "duration_s=0.2"],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.splitlines()[0] == ("trackdyn run: Brake turn, kb = 1.3 (Gerbert & Olsson) "
+                                        "[with drive.cletrac.brake_factor=1.5, duration_s=0.2]")
+    named = subprocess.run([cli, "run", brake_turn, "--set", "duration_s=0.2", "--set", "name=mine"],
+                           capture_output=True, text=True)
+    assert named.returncode == 0 and named.stdout.splitlines()[0] == "trackdyn run: mine"
+
+
+@pytest.mark.parametrize("args", [
+    ["study", "timestep", "{bt}", "--steps", "0.01", "--set", "duration_s=0.2"],
+    ["study", "classic-divergence", "{sc}", "--belt-speeds", "1,0.1", "--time", "0.1"],
+    ["stationary", "{bt}"],
+])
+def test_study_and_stationary_commands_accept_q(cli, examples, brake_turn, args):
+    argv = [a.format(bt=brake_turn, sc=examples / "scenarios/shear_cells_step_steer_5mps.yaml") for a in args]
+    loud = subprocess.run([cli, *argv], capture_output=True, text=True)
+    assert loud.returncode == 0 and loud.stdout.strip(), loud.stderr
+    for q in ("-q", "--quiet"):
+        p = subprocess.run([cli, *argv, q], capture_output=True, text=True)
+        assert p.returncode == 0 and p.stdout == "", (p.returncode, p.stdout, p.stderr)
+
+
+def test_strict_messages_name_the_switch_the_caller_used(cli, brake_turn, tmp_path, examples):
+    with pytest.raises(trackdyn.ConfigError) as e:
+        trackdyn.run(brake_turn, {"vehicle.mass_kg": 20}, strict=True)
+    assert "an error with strict=True" in str(e.value) and "--strict" not in str(e.value)
+    with pytest.raises(trackdyn.ConfigError) as e:
+        trackdyn.load_vehicle(examples / "vehicles/cvrt.yaml", {"track.gauge_m": 1600}, strict=True)
+    assert "strict=True" in str(e.value) and "--strict" not in str(e.value)
+    study = tmp_path / "study.yaml"
+    study.write_text(f"scenario: {brake_turn}\nset: ['duration_s=0.2', 'vehicle.mass_kg=20']\n"
+                     "sampling: list\nparameters: [{path: drive.cletrac.brake_factor}]\ncases: [{values: [1.3]}]\n")
+    with pytest.raises(trackdyn.ConfigError) as e:
+        trackdyn.sweep(study, strict=True)
+    assert "strict=True" in str(e.value) and "--strict" not in str(e.value)
+    p = subprocess.run([cli, "--strict", "run", brake_turn, "--set", "vehicle.mass_kg=20", "-q"],
+                       capture_output=True, text=True)
+    assert p.returncode == 2 and "an error with --strict" in p.stderr and "strict=True" not in p.stderr
