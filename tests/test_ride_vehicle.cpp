@@ -238,3 +238,54 @@ TEST(RideVehicle, TheM113FileRunsTheRideModel) {
   EXPECT_GT(p.model->setup().vehicle.sprocket_x_m, p.model->setup().vehicle.road_wheel_x_m.back());
   EXPECT_NEAR(p.model->setup().vehicle.half_vehicle_mass_kg, 11343.0 / 2, 1e-9);
 }
+
+TEST(RideInputs, SprocketSpeedSetEveryStepEqualsTheSameScheduleInTheFile) {
+  // A constant sprocket speed from the start, given in the file or set from outside before every 4 ms
+  // step: the same run (issue 17: inputs a controller needs, for the ride model the sprocket speed).
+  const auto p = prepare_ride(kScenario, {"duration_s=3", "drive.ramp_time_s=0", "drive.max_sprocket_speed_radps=40"});
+  auto opt = p.options;
+  opt.output_interval_s = 0.0;
+  const auto ref = sim::simulate(*p.model, opt);
+  ASSERT_EQ(ref.status, sim::Status::Completed);
+  sim::Simulator s(*p.model, opt.integrator);
+  s.initialize();
+  for (int k = 1; k <= 750; ++k) {
+    s.set_input("sprocket_speed_radps", 40.0);
+    ASSERT_TRUE(s.advance_to(0.004 * k));
+  }
+  ASSERT_EQ(ref.final_state.size(), s.state().size());
+  for (std::size_t i = 0; i < ref.final_state.size(); ++i)
+    EXPECT_NEAR(s.state()[i], ref.final_state[i], 1e-9 * (1.0 + std::abs(ref.final_state[i]))) << i;
+  // Beyond the speed the terrain was laid out for: refused, naming the input.
+  try {
+    s.set_input("sprocket_speed_radps", 41.0);
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "sprocket_speed_radps");
+  }
+}
+
+TEST(RideInputs, ASpeedControllerFromOutsideHoldsTheVehicleSpeed) {
+  // A proportional-integral controller on the sprocket speed, closed through the step API every 10 ms,
+  // holds 8 m/s within 5 cm/s over the grade E road on sandy loam (measured: mean
+  // error 0.003 m/s, largest 0.011 m/s over the last 4 s) (the schedule would go to 16.75 m/s).
+  const auto p = prepare_ride(kScenario, {"duration_s=12"});
+  sim::Simulator s(*p.model, p.options.integrator);
+  s.initialize();
+  const auto v = *find_variable(p.model->output_variables(), "vehicle_speed_mps");
+  const double r = p.model->setup().vehicle.sprocket_pitch_radius_m, target = 8.0;
+  double integral = 0.0, worst_late = 0.0, mean_late = 0.0;
+  for (int k = 1; k <= 1200; ++k) {
+    const double err = target - s.outputs()[v];
+    integral += err * 0.01;
+    const double omega = std::clamp((target + 1.0 * err + 2.0 * integral) / r, 0.0, 67.0);
+    s.set_input("sprocket_speed_radps", omega);
+    ASSERT_TRUE(s.advance_to(0.01 * k));
+    if (k > 800) {
+      worst_late = std::max(worst_late, std::abs(s.outputs()[v] - target));
+      mean_late += (s.outputs()[v] - target) / 400.0;
+    }
+  }
+  EXPECT_LT(std::abs(mean_late), 0.02);
+  EXPECT_LT(worst_late, 0.05);
+}

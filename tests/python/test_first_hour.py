@@ -243,10 +243,11 @@ def test_results_have_attributes_and_dataframes(brake_turn, examples):
 def test_schema_says_which_choices_require_a_field_or_group(cli):
     s = trackdyn.schema("vehicle")
     assert "informative" not in s["track.shoe_width_m"]["doc"]
-    assert s["track.shoe_width_m"]["required_by"] == "required with contact.model shear_cells or soft_soil"
+    assert s["track.shoe_width_m"]["required_by"] == "required with contact.model shear_cells or soft_soil, or with model ride"
     assert s["track.running_gear"]["type"] == "group"
-    assert s["track.running_gear"]["required_by"] == "required with contact.model shear_cells or soft_soil"
-    assert s["suspension"]["required_by"] == "required with load_transfer suspension"
+    assert s["track.running_gear"]["required_by"] == "required with contact.model shear_cells or soft_soil, or with model ride"
+    assert s["suspension"]["required_by"] == "required with load_transfer suspension, or with model ride"
+    assert s["ride"]["required_by"] == "required with model ride"
     assert s["yaw_radius_of_gyration_m"]["required_by"] == "required with model planar"
     assert s["mass_kg"]["required_by"] == ""
     p = subprocess.run([cli, "schema", "vehicle"], capture_output=True, text=True)
@@ -273,7 +274,8 @@ def test_shoe_width_and_running_gear_are_required_by_the_shoe_models_naming_the_
 def test_the_suspension_group_is_required_by_load_transfer_suspension(examples, brake_turn):
     with pytest.raises(trackdyn.ConfigError,
                        match=r"field 'vehicle.suspension': missing group, required with load_transfer suspension"):
-        trackdyn.load_scenario(examples / "scenarios/m113_steady_turn.yaml", {"load_transfer": "suspension"})
+        trackdyn.load_scenario(examples / "scenarios/m113_steady_turn.yaml",
+                               {"load_transfer": "suspension", "vehicle": "../vehicles/cvrt.yaml", "contact.model": "track_module"})
     assert trackdyn.load_scenario(brake_turn, {"load_transfer": "suspension"})["vehicle"]["suspension"]  # it has one
     with pytest.raises(trackdyn.ConfigError, match=r"yaw_radius_of_gyration_m': not given, but required with model planar"):
         trackdyn.load_scenario(brake_turn, {"vehicle.yaw_radius_of_gyration_m": 0})

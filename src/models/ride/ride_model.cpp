@@ -233,6 +233,11 @@ RideModel::RideModel(RideSetup setup) : s_(std::move(setup)) {
   for (std::size_t i = 0; i < nw_; ++i)
     states_.push_back({fmt::format("wheel_{}_vz_mps", nw_ - i), "m/s", "road-wheel vertical velocity (1 = front)"});
 
+  // The terrain is laid out for the schedule's largest speed: an input may not exceed it.
+  inputs_ = {{"sprocket_speed_radps", "rad/s",
+              "sprocket angular speed set from outside (NaN: the drive's cubic STEP); at most "
+              "drive.max_sprocket_speed_radps, for which the terrain is laid out",
+              0.0, s_.drive.max_sprocket_speed_radps}};
   outputs_ = {
       {"hull_vertical_acceleration_mps2", "m/s^2", "CoG vertical acceleration, + up (0 at rest)"},
       {"hull_heave_m", "m", "CoG height change from the static position, + up"},
@@ -263,13 +268,34 @@ RideModel::RideModel(RideSetup setup) : s_(std::move(setup)) {
   solve_static();
 }
 
+// The sprocket speed: the input when set from outside, else the drive's cubic STEP.
+double RideModel::omega(double t, const sim::ModelData& d) const {
+  return !d.inputs.empty() && !std::isnan(d.inputs[0]) ? d.inputs[0] : s_.drive.sprocket_speed(t);
+}
+
+double RideModel::omega_rate(double t, const sim::ModelData& d) const {
+  return !d.inputs.empty() && !std::isnan(d.inputs[0]) ? 0.0 : s_.drive.sprocket_acceleration(t);
+}
+
+// Forward speed: the state (slip_model dynamic, or prescribed on the schedule, where the state follows
+// (1 - i) r omega exactly), or (1 - i) r omega of the input (prescribed slip with a speed set from outside).
+double RideModel::speed(double t, std::span<const double> x, const sim::ModelData& d) const {
+  if (s_.drive.slip_model == SlipModel::Prescribed && !d.inputs.empty() && !std::isnan(d.inputs[0]))
+    return (1.0 - s_.drive.slip) * s_.vehicle.sprocket_pitch_radius_m * omega(t, d);
+  return x[kV];
+}
+
+const VariableList& RideModel::input_variables() const { return inputs_; }
+
+void RideModel::scheduled_inputs(double t, std::span<double> u) const { u[0] = s_.drive.sprocket_speed(t); }
+
 double RideModel::distance_bound(double t) const {
   return 1.02 * s_.vehicle.sprocket_pitch_radius_m * s_.drive.sprocket_angle(t) + 1.0;
 }
 
 std::unique_ptr<sim::ModelData> RideModel::make_data() const {
   auto d = std::make_unique<RideData>();
-  d->inputs.clear();
+  d->inputs.assign(inputs_.size(), std::numeric_limits<double>::quiet_NaN());
   d->grid = TerrainGrid(grid_x0_, s_.sample_spacing_m, road_h_);
   const auto& v = s_.vehicle;
   const auto shoes = static_cast<std::size_t>(std::ceil((front_.x_m - rear_.x_m) / v.shoe_pitch_m)) + 4;
@@ -309,8 +335,8 @@ void RideModel::evaluate(double t, std::span<const double> x, RideData& d, RideF
   node_geometry(t, x, d);
   const std::size_t K = nw_ + 2;
   const double p = v.shoe_pitch_m, b = v.shoe_width_m;
-  const double track_speed = v.sprocket_pitch_radius_m * s_.drive.sprocket_speed(t);
-  const double slip = (track_speed - x[kV]) / std::max(track_speed, kSlipSpeedFloor);
+  const double track_speed = v.sprocket_pitch_radius_m * omega(t, d);
+  const double slip = (track_speed - speed(t, x, d)) / std::max(track_speed, kSlipSpeedFloor);
   const double phase = -x[kS];  // shoes slip back relative to the ground
   const double j_limit = std::abs(x[kS]);
   // A diverged trial state (non-finite or absurd) must not reach the integer shoe indexing: report NaN
@@ -502,10 +528,11 @@ void RideModel::derivatives(double t, std::span<const double> x, int /*mode*/, s
   dxdt[kVz] = f.hull_force_z / m_h_ - kG;
   dxdt[kW] = f.hull_moment / v.pitch_inertia_kgm2;
   const double r = v.sprocket_pitch_radius_m;
-  dxdt[kD] = x[kV];
-  dxdt[kS] = r * s_.drive.sprocket_speed(t) - x[kV];
+  const double vx = speed(t, x, d);
+  dxdt[kD] = vx;
+  dxdt[kS] = r * omega(t, d) - vx;
   if (s_.drive.slip_model == SlipModel::Prescribed)
-    dxdt[kV] = (1.0 - s_.drive.slip) * r * s_.drive.sprocket_acceleration(t);
+    dxdt[kV] = (1.0 - s_.drive.slip) * r * omega_rate(t, d);
   else
     dxdt[kV] = (f.thrust - f.compaction_resistance -
                 s_.drive.internal_resistance_coefficient * v.half_vehicle_mass_kg * kG * (x[kV] > 0 ? 1.0 : 0.0)) /
@@ -612,7 +639,7 @@ void RideModel::initial_state(sim::ModelData& data, std::span<double> x, int& mo
   std::copy(x_static_.begin(), x_static_.end(), x.begin());
   // Without a ramp the run starts at speed: no slip yet (dynamic) or the prescribed slip.
   const double slip0 = s_.drive.slip_model == SlipModel::Prescribed ? s_.drive.slip : 0.0;
-  x[kV] = (1.0 - slip0) * s_.vehicle.sprocket_pitch_radius_m * s_.drive.sprocket_speed(0.0);
+  x[kV] = (1.0 - slip0) * s_.vehicle.sprocket_pitch_radius_m * omega(0.0, data);
   mode = 0;
 }
 
@@ -646,11 +673,11 @@ void RideModel::outputs(double t, std::span<const double> x, int mode, sim::Mode
   y[o++] = x[kTheta] * 180.0 / std::numbers::pi;
   y[o++] = dx[kW];
   y[o++] = x[kD];
-  const double omega = s_.drive.sprocket_speed(t);
-  y[o++] = x[kV];
-  y[o++] = omega;
-  const double vt = v.sprocket_pitch_radius_m * omega;
-  y[o++] = vt > kSlipSpeedFloor ? (vt - x[kV]) / vt : 0.0;
+  const double w = omega(t, data), vx = speed(t, x, data);
+  y[o++] = vx;
+  y[o++] = w;
+  const double vt = v.sprocket_pitch_radius_m * w;
+  y[o++] = vt > kSlipSpeedFloor ? (vt - vx) / vt : 0.0;
   y[o++] = f.thrust;
   y[o++] = f.compaction_resistance;
   y[o++] = f.sprocket_force_z;

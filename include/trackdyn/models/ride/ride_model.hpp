@@ -207,6 +207,9 @@ class RideModel final : public sim::Model {
   std::string_view name() const override { return "ride"; }
   const VariableList& state_variables() const override { return states_; }
   const VariableList& output_variables() const override { return outputs_; }
+  // Input: sprocket_speed_radps (NaN: the drive's schedule), in [0, drive.max_sprocket_speed_radps].
+  const VariableList& input_variables() const override;
+  void scheduled_inputs(double t, std::span<double> u) const override;
   std::unique_ptr<sim::ModelData> make_data() const override;
   void initial_state(sim::ModelData& data, std::span<double> x, int& mode) const override;
   void derivatives(double t, std::span<const double> x, int mode, sim::ModelData& data,
@@ -234,6 +237,9 @@ class RideModel final : public sim::Model {
 
  private:
   void node_geometry(double t, std::span<const double> x, RideData& d) const;
+  double omega(double t, const sim::ModelData& d) const;
+  double omega_rate(double t, const sim::ModelData& d) const;
+  double speed(double t, std::span<const double> x, const sim::ModelData& d) const;
   void solve_static();
   std::string no_equilibrium_;
   RideSetup s_;
@@ -245,7 +251,7 @@ class RideModel final : public sim::Model {
   double grid_x0_ = 0;
   std::vector<double> road_h_;
   std::vector<double> x_static_, zmax_static_;
-  VariableList states_, outputs_;
+  VariableList states_, outputs_, inputs_;
 };
 
 }  // namespace trackdyn::soft
