@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -63,6 +64,29 @@ double BristleContact::stored_energy_J(std::span<const double> z, const TrackLoa
   for (std::size_t i = 0; i < p_.wheel_x_m.size(); ++i)
     e += 0.5 * buffer[i] * b_.stiffness_per_m * (z[2 * i] * z[2 * i] + z[2 * i + 1] * z[2 * i + 1]);
   return e;
+}
+
+SlipCoupling BristleContact::slip_coupling(double load_N) const {
+  SlipCoupling c;
+  c.stiffness_N_per_m = b_.stiffness_per_m * load_N;
+  c.stiffness_origin = fmt::format("bristle stiffness_per_m = {:g} 1/m on a track load of {:.3g} N ({:.3g} N/m)",
+                                   b_.stiffness_per_m, load_N, c.stiffness_N_per_m);
+  if (b_.damping_s_per_m > 0.0) {
+    c.damping_Ns_per_m = b_.damping_s_per_m * load_N;
+    c.damping_origin = fmt::format("bristle damping_s_per_m = {:g} s/m on a track load of {:.3g} N ({:.3g} N s/m)",
+                                   b_.damping_s_per_m, load_N, c.damping_Ns_per_m);
+  }
+  return c;
+}
+
+std::vector<sim::TimeScale> BristleContact::time_scales(double /*load_N*/, double speed_mps) const {
+  // dz/dt = s - sigma0 |s| M^-1 z: the deflection relaxes at sigma0 |s| / mu while the pad slides at |s|.
+  const double mu = std::max(p_.mu_longitudinal, p_.mu_lateral);
+  if (!(speed_mps > 0.0) || !(mu > 0.0)) return {};
+  return {{mu / (b_.stiffness_per_m * speed_mps),
+           fmt::format("bristle stiffness_per_m = {:g} 1/m with mu {:g} at a sliding speed of {:g} m/s (relaxation of "
+                       "the bristles, mu / (sigma0 V))",
+                       b_.stiffness_per_m, mu, speed_mps)}};
 }
 
 }  // namespace trackdyn::contact

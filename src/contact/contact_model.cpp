@@ -1,5 +1,7 @@
 #include "trackdyn/contact/contact_model.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "trackdyn/core/error.hpp"
@@ -25,6 +27,16 @@ bool ContactModel::prepare(const TrackKinematics&, std::span<const double>, std:
 TrackForces ContactModel::evaluate_prepared(const TrackKinematics&, const TrackLoad&, const LoadFreePart&,
                                             WheelForce*) const {
   throw ConfigError({}, "contact", std::string(name()) + ": evaluate_prepared() without prepare()");
+}
+
+SlipCoupling ContactModel::slip_coupling(double load_N) const {
+  const auto& g = geometry();
+  SlipCoupling c;
+  c.damping_Ns_per_m = g.mu_longitudinal * load_N / g.regularisation_speed_mps;
+  c.damping_origin = fmt::format("contact regularisation_speed_mps = {:g} m/s (slip damping mu {:g} x track load {:.3g} N / "
+                                 "regularisation speed = {:.3g} N s/m)",
+                                 g.regularisation_speed_mps, g.mu_longitudinal, load_N, c.damping_Ns_per_m);
+  return c;
 }
 
 // TrackModuleContact: src/contact/track_module.cpp (beside the module it forwards to).

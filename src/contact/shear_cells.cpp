@@ -573,4 +573,43 @@ std::vector<BeltSpeedPoint> belt_speed_study(const ShearCellsContact& model, con
   return out;
 }
 
+// ---------------------------------------------------------------- time scales
+
+SlipCoupling ShearCellsContact::slip_coupling(double load_N) const {
+  return slip_coupling(geom_.mu_longitudinal * load_N,
+                       fmt::format("mu {:g} x track load {:.3g} N", geom_.mu_longitudinal, load_N), "contact shear_modulus_m");
+}
+
+std::vector<sim::TimeScale> ShearCellsContact::time_scales(double /*load_N*/, double speed_mps) const {
+  return time_scales(speed_mps, "contact shear_modulus_m");
+}
+
+SlipCoupling ShearCellsContact::slip_coupling(double strength_N, const std::string& strength_words,
+                                              const std::string& modulus) const {
+  const double K = params_.shear_modulus_m;
+  SlipCoupling c;
+  c.stiffness_N_per_m = strength_N / K;
+  c.stiffness_origin = fmt::format("{} = {:g} m (initial shear stiffness {} / K = {:.3g} N/m)", modulus, K,
+                                   strength_words, c.stiffness_N_per_m);
+  if (damping_time_s_ > 0.0) {
+    c.damping_Ns_per_m = c.stiffness_N_per_m * damping_time_s_;
+    c.damping_origin = fmt::format("{} = {:g} m with damping_ratio {:g} (shear damping {:.3g} N s/m)", modulus, K,
+                                   params_.damping_ratio, c.damping_Ns_per_m);
+  }
+  return c;
+}
+
+std::vector<sim::TimeScale> ShearCellsContact::time_scales(double speed_mps, const std::string& modulus) const {
+  std::vector<sim::TimeScale> out;
+  if (params_.formulation != ShearFormulation::Transport || !(speed_mps > 0.0)) return out;
+  const double K = params_.shear_modulus_m;
+  out.push_back({K / speed_mps, fmt::format("{} = {:g} m against a belt speed of {:g} m/s (relaxation of the shear "
+                                            "states, K / V)",
+                                            modulus, K, speed_mps)});
+  out.push_back({dx_ / speed_mps, fmt::format("cells of {:.3g} m (shoe_pitch_m {:g} m / cells_along {}) passing at {:g} "
+                                              "m/s (transport of the shear states)",
+                                              dx_, layout_.shoe_pitch_m, params_.cells_along, speed_mps)});
+  return out;
+}
+
 }  // namespace trackdyn::contact

@@ -411,4 +411,17 @@ std::shared_ptr<const ContactModel> make_soft_soil_contact(const TrackModulePara
   }
 }
 
+SlipCoupling SoftSoilContact::slip_coupling(double load_N) const {
+  const double tan_phi = std::tan(setup_.soil.friction_angle_deg * std::numbers::pi / 180.0);
+  const double area = geom_.contact_length_m * shear_.layout().shoe_width_m;
+  const double strength = setup_.soil.cohesion_Pa * area + tan_phi * load_N;
+  return shear_.slip_coupling(strength,
+                              fmt::format("soil strength c A + tan(phi) G = {:.3g} N", strength),
+                              "soil shear_deformation_modulus_m");
+}
+
+std::vector<sim::TimeScale> SoftSoilContact::time_scales(double /*load_N*/, double speed_mps) const {
+  return shear_.time_scales(speed_mps, "soil shear_deformation_modulus_m");
+}
+
 }  // namespace trackdyn::contact

@@ -242,4 +242,38 @@ std::string_view CletracDrive::do_mode_name(int mode) const {
   }
 }
 
+// The drive's modes on the belts (derivation: docs/driveline.md, "Time scales"): slipping, the carrier
+// moves both belts alike, sum v = 2 r wc / Ut, mass Ut^2 Jc / (2 r^2) on each; the drum moves them against
+// each other, v_u - v_i = 2 r Up (wc - wb) / Ut, mass Ut^2 Jb / (2 r^2 Up^2); locked, both shafts move
+// the belts in the ratio (1 - Up) : (1 + Up), mass Ut^2 (Jc + Jb) / (2 r^2 (1 + Up^2)).
+std::vector<BeltInertia> CletracDrive::do_belt_inertias() const {
+  const double Jc = p_.carrier_inertia_kgm2, Jb = p_.brake_inertia_kgm2;
+  const double Up = p_.planetary_ratio, Ut = p_.track_side_ratio, r2 = r_ * r_;
+  const std::string through = fmt::format("through track_side_ratio {:g} and drive_wheel_radius_m {:g} m", Ut, r_);
+  std::vector<BeltInertia> out;
+  const double mc = Ut * Ut * Jc / (2.0 * r2);
+  out.push_back({mc, fmt::format("drive.cletrac.carrier_inertia_kgm2 = {:g} kg m^2 ({}: {:.3g} kg on each belt)", Jc,
+                                 through, mc)});
+  const double mb = Ut * Ut * Jb / (2.0 * r2 * Up * Up);
+  out.push_back({mb, fmt::format("drive.cletrac.brake_inertia_kgm2 = {:g} kg m^2 ({}, planetary_ratio {:g}: {:.3g} kg on "
+                                 "each belt)",
+                                 Jb, through, Up, mb)});
+  const double ml = Ut * Ut * (Jc + Jb) / (2.0 * r2 * (1.0 + Up * Up));
+  out.push_back({ml, fmt::format("drive.cletrac.carrier_inertia_kgm2 + brake_inertia_kgm2 = {:g} kg m^2 with the drum "
+                                 "locked ({}, planetary_ratio {:g}: {:.3g} kg on each belt)",
+                                 Jc + Jb, through, Up, ml)});
+  return out;
+}
+
+std::vector<sim::TimeScale> CletracDrive::do_time_scales() const {
+  if (p_.brake_law != BrakeLaw::Regularised) return {};
+  const double cap = p_.brake_factor * p_.brake_torque_Nm.max_value();
+  if (!(cap > 0.0)) return {};
+  const double Jc = p_.carrier_inertia_kgm2, Jb = p_.brake_inertia_kgm2;
+  return {{Jc * Jb / (Jc + Jb) * p_.brake_regularisation_radps / cap,
+           fmt::format("drive.cletrac.brake_regularisation_radps = {:g} rad/s with brake_inertia_kgm2 = {:g} kg m^2, "
+                       "carrier_inertia_kgm2 = {:g} kg m^2 and a brake torque of {:.3g} N m (regularised brake law)",
+                       p_.brake_regularisation_radps, Jb, Jc, cap)}};
+}
+
 }  // namespace trackdyn::driveline

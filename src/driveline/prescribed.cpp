@@ -1,5 +1,7 @@
 #include "trackdyn/driveline/prescribed.hpp"
 
+#include <fmt/format.h>
+
 #include <string>
 
 #include "trackdyn/core/error.hpp"
@@ -98,6 +100,13 @@ DriveOutputs PrescribedTorquesDrive::do_outputs(double t, StateRef s, SidePair f
 
 std::vector<double> PrescribedTorquesDrive::do_breakpoints() const {
   return merge_breakpoints(p_.left_torque_Nm.breakpoints(), p_.right_torque_Nm.breakpoints());
+}
+
+std::vector<BeltInertia> PrescribedTorquesDrive::do_belt_inertias() const {
+  const double J = p_.wheel_inertia_kgm2, m = J / (r_ * r_);
+  return {{m, fmt::format("drive.prescribed_torques.wheel_inertia_kgm2 = {:g} kg m^2 (through drive_wheel_radius_m {:g} m: "
+                          "{:.3g} kg on each belt)",
+                          J, r_, m)}};
 }
 
 }  // namespace trackdyn::driveline

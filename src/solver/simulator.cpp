@@ -320,11 +320,17 @@ struct Simulator::Impl {
     observer(Sample{tt, mode, xx, y_out});
   }
 
-  void fail(double tt, const State& xx, const std::string& why) {
+  // A numerical failure: the message names the state, and (unless `why` already does) the fastest time
+  // scale the model knows with the parameters that set it, so a unit slip is found from the message.
+  void fail(double tt, const State& xx, const std::string& why, bool name_time_scale = true) {
     failed = true;
     t = tt;
     x = xx;
-    message = fmt::format("{} (state at t = {:.6g} s: {})", why, tt, model.describe_state(xx, mode));
+    const TimeScale fast = name_time_scale ? fastest_time_scale(model) : TimeScale{};
+    message = fmt::format("{} (state at t = {:.6g} s: {}){}", why, tt, model.describe_state(xx, mode),
+                          fast.seconds > 0.0 ? fmt::format("; the fastest time scale the model knows is {:.3g} s, from {}",
+                                                           fast.seconds, fast.origin)
+                                             : std::string());
   }
 
   bool guards(double tt, const State& xx) {
@@ -372,7 +378,8 @@ struct Simulator::Impl {
                      too_slow ? "max_wall_time_s" : "max_steps",
                      fast.seconds > 0.0 ? fmt::format("; the fastest time scale the model knows is {:.3g} s, from {}",
                                                       fast.seconds, fast.origin)
-                                        : std::string()));
+                                        : std::string()),
+         false);
     return false;
   }
 

@@ -49,6 +49,9 @@ class BristleContact final : public ContactModel {
   TrackForces evaluate(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
                        std::span<double> dxdt, WheelForce* wheels = nullptr) const override;
   double stored_energy_J(std::span<const double> x, const TrackLoad& load) const override;
+  // Time scales: the bristles' stiffness sigma0 G and damping sigma1 G, their relaxation mu / (sigma0 V).
+  SlipCoupling slip_coupling(double load_N) const override;
+  std::vector<sim::TimeScale> time_scales(double load_N, double speed_mps) const override;
   const BristleParams& params() const { return b_; }
 
  private:

@@ -18,11 +18,24 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "trackdyn/contact/track_module.hpp"
+#include "trackdyn/core/model.hpp"
 #include "trackdyn/core/variables.hpp"
 
 namespace trackdyn::contact {
+
+// How one track's longitudinal force answers a small sliding of its belt, for the time scales of a model
+// the contact is part of (sim::Model::time_scales): a viscous slope (N per m/s of sliding speed) and an
+// elastic slope (N per m of belt travel), each with the parameters that set it, in words; 0 = none.
+// An inertia m moved against them has the time constants m / damping and sqrt(m / stiffness).
+struct SlipCoupling {
+  double damping_Ns_per_m = 0.0;
+  std::string damping_origin;
+  double stiffness_N_per_m = 0.0;
+  std::string stiffness_origin;
+};
 
 // The load-independent part of one evaluation (kinematics and states fixed), kept by the caller
 // between evaluations with different loads. Fixed size, no allocation; the contents are the model's.
@@ -58,6 +71,14 @@ class ContactModel {
   // Only after prepare() returned true for the same (k, x); ConfigError otherwise (default).
   virtual TrackForces evaluate_prepared(const TrackKinematics& k, const TrackLoad& load, const LoadFreePart& part,
                                         WheelForce* wheels = nullptr) const;
+  // ---- time scales (for messages and cost estimates; see sim::Model::time_scales) ----
+  // The slopes of one track's force at a normal load `load_N` (default: the regularised Coulomb law of
+  // the track module, mu_L load / regularisation_speed_mps).
+  virtual SlipCoupling slip_coupling(double load_N) const;
+  // The time scales of the contact's own states at a normal load per track `load_N` and a belt speed
+  // `speed_mps` (the run's largest), with the parameters that set them; empty for stateless models.
+  virtual std::vector<sim::TimeScale> time_scales(double /*load_N*/, double /*speed_mps*/) const { return {}; }
+
   // Elastic energy stored in the contact (J) for energy balances; 0 for rigid-friction models.
   virtual double stored_energy_J(std::span<const double> /*x*/, const TrackLoad& /*load*/) const { return 0.0; }
 

@@ -120,6 +120,14 @@ class ShearCellsContact final : public ContactModel {
   double cell_length_m() const { return dx_; }
   double cell_width_m() const { return dy_; }
   double damping_time_s() const { return damping_time_s_; }
+  // Time scales: the initial shear stiffness strength / K (and its damping T_d), the relaxation of the
+  // shear states K / V and their transport through a cell dx / V at a belt speed V.
+  SlipCoupling slip_coupling(double load_N) const override;
+  std::vector<sim::TimeScale> time_scales(double load_N, double speed_mps) const override;
+  // The same for a shear strength `strength_N` of the whole patch (in words: `strength_words`) and a
+  // shear modulus named `modulus` (soft_soil: the soil's).
+  SlipCoupling slip_coupling(double strength_N, const std::string& strength_words, const std::string& modulus) const;
+  std::vector<sim::TimeScale> time_scales(double speed_mps, const std::string& modulus) const;
   const ShearCellsParams& params() const { return params_; }
   const ShearCellsLayout& layout() const { return layout_; }
 

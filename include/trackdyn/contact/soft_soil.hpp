@@ -103,6 +103,9 @@ class SoftSoilContact final : public ContactModel {
   void diagnostics(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x,
                    std::span<double> out) const override;
   std::string immobilised(const TrackKinematics& k, const TrackLoad& load, std::span<const double> x) const override;
+  // Time scales of the shear cells with the soil's strength c A + tan(phi) G and shear modulus K.
+  SlipCoupling slip_coupling(double load_N) const override;
+  std::vector<sim::TimeScale> time_scales(double load_N, double speed_mps) const override;
 
   // The soil under this track and its shear cells.
   const soft::SoilLaw& soil_law() const { return law_; }

@@ -157,6 +157,8 @@ class CletracDrive final : public DriveModel {
   DriveOutputs do_outputs(double t, StateRef s, SidePair track_force_N) const override;
   std::vector<double> do_breakpoints() const override;
   std::string_view do_mode_name(int mode) const override;
+  std::vector<BeltInertia> do_belt_inertias() const override;
+  std::vector<sim::TimeScale> do_time_scales() const override;
 
   // Brake torque on the drum in a slipping / regularised mode.
   double applied_brake_torque(double t, double drum_radps, int mode, std::span<const double> inputs) const;

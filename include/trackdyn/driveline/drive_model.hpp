@@ -23,9 +23,11 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
+#include "trackdyn/core/model.hpp"
 #include "trackdyn/core/variables.hpp"
 
 namespace trackdyn::driveline {
@@ -88,6 +90,15 @@ struct DriveOutputs {
   double kinetic_energy_J = 0.0;    // of the driveline's own inertias
 };
 
+// An inertia of the drive as the mass it puts on one belt (kg): a mode of the drive's states whose belt
+// speed v obeys m dv/dt = -(dF/dv) v against each track's slip slope dF/dv. `origin` names the
+// parameters ("carrier_inertia_kgm2 = 70 kg m^2 through track_side_ratio 3.2 and drive_wheel_radius_m
+// 0.275 m"), for the time scales of the model the drive is part of.
+struct BeltInertia {
+  double mass_kg = 0.0;
+  std::string origin;
+};
+
 // Base class of every drive (transmission). Public functions check sizes and forward to the private
 // virtual hooks (non-virtual interface). A new transmission derives from it and implements the hooks;
 // docs/driveline.md lists what each hook must guarantee. Size mismatches throw ConfigError (API misuse).
@@ -141,6 +152,10 @@ class DriveModel {
   std::vector<double> breakpoints() const { return do_breakpoints(); }
   // Readable name of a discrete mode.
   std::string_view mode_name(int mode) const { return do_mode_name(mode); }
+  // The drive's inertias reduced to the belts (empty: none, e.g. prescribed belt speeds), and the time
+  // scales of its own (e.g. a regularised brake), with the parameters that set them.
+  std::vector<BeltInertia> belt_inertias() const { return do_belt_inertias(); }
+  std::vector<sim::TimeScale> time_scales() const { return do_time_scales(); }
 
  protected:
   DriveModel() = default;
@@ -167,6 +182,8 @@ class DriveModel {
   virtual DriveOutputs do_outputs(double t, StateRef s, SidePair track_force_N) const = 0;
   virtual std::vector<double> do_breakpoints() const = 0;
   virtual std::string_view do_mode_name(int) const { return "continuous"; }
+  virtual std::vector<BeltInertia> do_belt_inertias() const { return {}; }
+  virtual std::vector<sim::TimeScale> do_time_scales() const { return {}; }
 };
 
 }  // namespace trackdyn::driveline

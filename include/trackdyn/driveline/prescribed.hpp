@@ -91,6 +91,7 @@ class PrescribedTorquesDrive final : public DriveModel {
   }
   DriveOutputs do_outputs(double t, StateRef s, SidePair track_force_N) const override;
   std::vector<double> do_breakpoints() const override;
+  std::vector<BeltInertia> do_belt_inertias() const override;
 
   PrescribedTorquesParams p_;
   double r_ = 0.0;

@@ -531,4 +531,56 @@ PlanarSnapshot PlanarModel::snapshot(double t, std::span<const double> x, int mo
   return s;
 }
 
+std::vector<sim::TimeScale> PlanarModel::time_scales() const {
+  std::vector<sim::TimeScale> out;
+  const double load = 0.5 * m_.mass_kg * m_.gravity_mps2;  // static load per track
+  // The largest belt speed the run starts with or its schedules step to (from the initial drive state).
+  const auto d0 = drive_->initial_state(initial_.u_mps);
+  double speed = std::abs(initial_.u_mps);
+  auto belts = [&](double t) {
+    const auto v = drive_->belt_speeds(t, d0);
+    speed = std::max({speed, std::abs(v.left), std::abs(v.right)});
+  };
+  belts(0.0);
+  for (const double b : drive_->breakpoints()) {
+    belts(b);
+    belts(b + 1e-9 * std::max(1.0, std::abs(b)));
+  }
+  if (!std::isfinite(speed)) speed = 0.0;
+  // Inertias on one belt against its track's slopes.
+  std::vector<driveline::BeltInertia> masses{
+      {0.5 * m_.mass_kg, fmt::format("vehicle mass_kg = {:g} kg (half on each track)", m_.mass_kg)}};
+  for (auto& b : drive_->belt_inertias()) masses.push_back(std::move(b));
+  const auto c = m_.contact->slip_coupling(load);
+  for (const auto& m : masses) {
+    if (!(m.mass_kg > 0.0)) continue;
+    if (c.damping_Ns_per_m > 0.0)
+      out.push_back({m.mass_kg / c.damping_Ns_per_m, fmt::format("{} against {}", m.origin, c.damping_origin)});
+    if (c.stiffness_N_per_m > 0.0)
+      out.push_back({std::sqrt(m.mass_kg / c.stiffness_N_per_m), fmt::format("{} on {}", m.origin, c.stiffness_origin)});
+  }
+  for (auto& t : m_.contact->time_scales(load, speed)) out.push_back(std::move(t));
+  for (auto& t : drive_->time_scales()) out.push_back(std::move(t));
+  if (m_.load_transfer == LoadTransfer::Suspension) {  // both tracks' springs and dampers under the hull
+    const double m = m_.mass_kg, y = 0.5 * m_.gauge_m;
+    auto mode = [&](double inertia, double k, double cd, const char* what, const char* kname, const char* cname,
+                    double k_own, double c_own, const char* unit_k, const char* unit_c) {
+      if (k > 0.0 && inertia > 0.0)
+        out.push_back({std::sqrt(inertia / k), fmt::format("vehicle suspension.{} = {:g} {} on both tracks ({})", kname,
+                                                           k_own, unit_k, what)});
+      if (cd > 0.0 && inertia > 0.0)
+        out.push_back({inertia / cd, fmt::format("vehicle suspension.{} = {:g} {} on both tracks ({})", cname, c_own,
+                                                 unit_c, what)});
+    };
+    mode(m, 2.0 * m_.heave_k, 2.0 * m_.heave_c, "heave", "heave_stiffness_N_per_m", "heave_damping_Ns_per_m", m_.heave_k,
+         m_.heave_c, "N/m", "N s/m");
+    mode(m_.roll_inertia_kgm2, 2.0 * m_.heave_k * y * y, 2.0 * m_.heave_c * y * y, "roll", "heave_stiffness_N_per_m",
+         "heave_damping_Ns_per_m", m_.heave_k, m_.heave_c, "N/m", "N s/m");
+    mode(m_.pitch_inertia_kgm2, 2.0 * m_.pitch_k, 2.0 * m_.pitch_c, "pitch", "pitch_stiffness_Nm_per_rad",
+         "pitch_damping_Nms_per_rad", m_.pitch_k, m_.pitch_c, "N m/rad", "N m s/rad");
+  }
+  std::erase_if(out, [](const sim::TimeScale& t) { return !(t.seconds > 0.0) || !std::isfinite(t.seconds); });
+  return out;
+}
+
 }  // namespace trackdyn::dynamics

@@ -77,6 +77,10 @@ class PlanarModel final : public sim::Model {
   static const soft::RutGrid* terrain_memory(const sim::ModelData& data);
   std::string_view mode_name(int mode) const override { return drive_->mode_name(mode); }
   std::string describe_state(std::span<const double> x, int mode) const override;
+  // The hull's and the drive's inertias on the belts against the contact's slip slopes (at the static
+  // track load), the contact's own states at the run's largest belt speed, the suspension's modes;
+  // each names its parameters (docs/transient.md, "Time scales").
+  std::vector<sim::TimeScale> time_scales() const override;
 
   // Parts and layout.
   const PlanarVehicle& vehicle() const { return m_; }
