@@ -21,6 +21,7 @@
 #include "trackdyn/core/version.hpp"
 #include "trackdyn/io/cache.hpp"
 #include "trackdyn/io/json.hpp"
+#include "trackdyn/solver/cost.hpp"
 
 namespace trackdyn::cli {
 
@@ -30,6 +31,7 @@ struct SweepOptions {
   std::vector<std::string> sets;
   int threads = 0;  // 0: every core (one thread per rank under mpirun)
   long long max_cases = 0;  // 0: the study's max_cases
+  double max_wall_time_s = 3600.0;  // refused before starting above this estimate (one process)
   bool plot = false, quiet = false;
 };
 
@@ -132,6 +134,43 @@ int run_sweep_command(const SweepOptions& o) {
 
   const bool tty = world.root() && !o.quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
+  // The cost before starting (one process): the cases times a case's cost, from the base scenario's least
+  // work (sim::estimate_cost: a bound no case beats) and, for a study of more than kPilotMin cases, from
+  // kPilot cases spread over it, run first and timed (their results are kept). Beyond --max-wall-time the
+  // study is refused (exit 2) with the estimate.
+  std::vector<analysis::CaseResult> pilot;
+  if (world.size() == 1 && total > 0) {
+    constexpr std::size_t kPilotMin = 64, kPilot = 8;
+    const double per_thread = static_cast<double>(total) / static_cast<double>(threads);
+    const auto least = sim::estimate_cost(p.base->options(), *p.base->model);
+    double estimate = least.wall_s * per_thread;
+    std::string from = fmt::format("at least {:.3g} s per case from the base scenario's least work ({})", least.wall_s,
+                                   least.text());
+    auto refuse_beyond_budget = [&] {
+      if (estimate > o.max_wall_time_s)
+        throw UsageError(fmt::format("{}: {} cases on {} thread{} are estimated to take {} ({}), more than --max-wall-time "
+                                     "= {:g} s: raise it to run anyway, or run fewer cases",
+                                     o.study, total, threads, threads == 1 ? "" : "s", clock_text(estimate), from,
+                                     o.max_wall_time_s));
+    };
+    refuse_beyond_budget();
+    if (total > kPilotMin) {
+      std::vector<std::size_t> idx(kPilot);
+      for (std::size_t j = 0; j < kPilot; ++j) idx[j] = j * total / kPilot;
+      pilot = analysis::run_cases(p, idx, threads);
+      double sum = 0.0;
+      for (const auto& r : pilot) sum += r.prepare_s + r.simulate_s;
+      const double per_case = sum / static_cast<double>(kPilot);
+      if (per_case * per_thread > estimate) {
+        estimate = per_case * per_thread;
+        from = fmt::format("{:.3g} ms per case on average over {} cases spread over the study", 1e3 * per_case, kPilot);
+      }
+      refuse_beyond_budget();
+    }
+    if (!o.quiet)
+      fmt::print(stderr, "  sweep: {} cases on {} thread{}, estimated {} ({})\n", total, threads, threads == 1 ? "" : "s",
+                 clock_text(estimate), from);
+  }
   auto last = t0;
   // Progress: the cases before rank 0's current chunk have been handed out (nearly all done), plus
   // those of the chunk it has done.
@@ -155,8 +194,9 @@ int run_sweep_command(const SweepOptions& o) {
       const auto chunks = static_cast<long long>(chunk_start.size() - 1);
       for (long long c = counter->fetch_add(1); c < chunks; c = counter->fetch_add(1)) {
         const auto k = static_cast<std::size_t>(c);
-        std::vector<std::size_t> mine(chunk_start[k + 1] - chunk_start[k]);
-        for (std::size_t i = 0; i < mine.size(); ++i) mine[i] = chunk_start[k] + i;
+        std::vector<std::size_t> mine;
+        for (std::size_t i = chunk_start[k]; i < chunk_start[k + 1]; ++i)
+          if (std::none_of(pilot.begin(), pilot.end(), [&](const auto& r) { return r.index == i; })) mine.push_back(i);
         before = chunk_start[k];
         auto part = analysis::run_cases(p, mine, threads, tty ? analysis::SweepProgressObserver(on_progress)
                                                               : analysis::SweepProgressObserver());
@@ -172,6 +212,10 @@ int run_sweep_command(const SweepOptions& o) {
   if (!world.all_ok(!error)) {
     if (error) std::rethrow_exception(error);
     throw std::runtime_error("another MPI rank failed while running its cases");
+  }
+  if (!pilot.empty()) {  // one process: the pilot cases join the others in case order
+    results.insert(results.end(), std::make_move_iterator(pilot.begin()), std::make_move_iterator(pilot.end()));
+    std::sort(results.begin(), results.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
   }
   std::vector<std::size_t> per_rank;
   results = gather_results(world, std::move(results), total, per_rank);
@@ -255,6 +299,11 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--set", o->sets, "override a scenario parameter in every case, e.g. load_transfer=quasi_static");
   cmd->add_option("--max-cases", o->max_cases, "refuse a study with more cases than this (default: the study's max_cases)")
       ->check(whole_number(1, 1000000LL));  // the study's max_cases bound: inputs and results are held in memory
+  cmd->add_option("--max-wall-time", o->max_wall_time_s,
+                  "refuse a study estimated (before starting: the base scenario's least work, and for more than 64 cases "
+                  "8 cases spread over it, run first and kept) to take longer than this many seconds of wall time "
+                  "(default 3600; one process only)")
+      ->check(finite_number(0.0, 1e9, true, "s"));
   cmd->add_flag("--plot", o->plot, "also write PNG summary plots (needs --out)");
   cmd->add_flag("--quiet,-q", o->quiet, "no summary line, no progress");
   cmd->callback([o, &exit_code] { exit_code = run_sweep_command(*o); });

@@ -3,9 +3,13 @@
 // Gerbert & Olsson brake turn with quasi-static load transfer, torques from the 4 m/s stationary circle.
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "trackdyn/analysis/sweep.hpp"
 #include "trackdyn/driveline/cletrac.hpp"
@@ -96,3 +100,45 @@ static void BM_Sweep200(benchmark::State& state) {
                                                      benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Sweep200)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// Issue 19 item 4: the spin-out map (examples/studies/spin_out_map.yaml: kb 1.1-2.0 x 3-8 m/s, 110 brake
+// turns) on one thread with integrator.method dopri5 (0: before, where the slipping kb = 1.1 cases take
+// ~75 000 right-hand sides each) and auto (1: after). Counters: the distribution of the per-case cost
+// (median, 99th percentile, max) in right-hand sides and in CPU time per case (prepared and run), and
+// max / median.
+static void BM_SpinOutMapCaseCosts(benchmark::State& state) {
+  static const char* kMethod[] = {"dopri5", "auto"};
+  const auto p = analysis::plan_sweep(TRACKDYN_EXAMPLES_DIR "/studies/spin_out_map.yaml",
+                                      {std::string("integrator.method=") + kMethod[state.range(0)]});
+  state.SetLabel(kMethod[state.range(0)]);
+  // Per case: the thread's CPU time of run_case (wall time on a shared machine is mostly other work).
+  auto cpu_s = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
+  const io::CacheScope cache;
+  std::vector<double> rhs, ms;
+  for (auto _ : state) {
+    rhs.clear();
+    ms.clear();
+    for (std::size_t i = 0; i < p.cases.size(); ++i) {
+      const double t0 = cpu_s();
+      const auto c = analysis::run_case(p, i);
+      ms.push_back(1e3 * (cpu_s() - t0));
+      rhs.push_back(static_cast<double>(c.stats.rhs_evaluations));
+    }
+  }
+  auto quantile = [](std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+  };
+  state.counters["rhs_median"] = quantile(rhs, 0.5);
+  state.counters["rhs_p99"] = quantile(rhs, 0.99);
+  state.counters["rhs_max"] = quantile(rhs, 1.0);
+  state.counters["ms_median"] = quantile(ms, 0.5);
+  state.counters["ms_p99"] = quantile(ms, 0.99);
+  state.counters["ms_max"] = quantile(ms, 1.0);
+  state.counters["ms_max_over_median"] = quantile(ms, 1.0) / quantile(ms, 0.5);
+}
+BENCHMARK(BM_SpinOutMapCaseCosts)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

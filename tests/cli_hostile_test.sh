@@ -103,5 +103,23 @@ for kb in 1.3:336 1.4:297 1.5:284; do  # the bundled brake turns stay on dopri5 
   check "brake turn kb ${kb%%:*}: no switch" lacks "$out" "cvode"
 done
 
+# ---- the cost is estimated before a run (and a sweep) starts: refused beyond the budget with the estimate ----
+bt="$ex/scenarios/brake_turn_kb1.3.yaml"
+check "1e5 s in 1 ms steps: refused at once" run 2 run "$bt" --set duration_s=1e5 --set integrator.max_step_s=1e-3 --out "$work/o20"
+check "1e5 s in 1 ms steps: the estimate" contains "$err" "field 'integrator.max_steps': this run needs at least 1e+08 steps (duration_s = 100000 s / integrator.max_step_s = 0.001 s)"
+check "1e5 s in 1 ms steps: writes nothing" empty_dir "$work/o20"
+check "1e5 s, max_steps raised: refused on wall time" run 2 run "$bt" --set duration_s=1e5 --set integrator.max_step_s=1e-3 \
+  --set integrator.max_steps=1000000000
+check "1e5 s, max_steps raised: names the budget" contains "$err" "more than twice integrator.max_wall_time_s = 20 s (raise it to run anyway)"
+spin="$work/spin.yaml"; sed -e "s#\.\./scenarios/#$ex/scenarios/#" "$ex/studies/spin_out_map.yaml" >"$spin"
+check "sweep beyond --max-wall-time: refused" run 2 sweep "$spin" --max-wall-time 0.01 --out "$work/o21"
+check "sweep beyond --max-wall-time: the estimate" contains "$err" "110 cases on"
+check "sweep beyond --max-wall-time: from the pilot cases" contains "$err" "ms per case on average over 8 cases spread over the study"
+check "sweep beyond --max-wall-time: the option" contains "$err" "more than --max-wall-time = 0.01 s"
+check "sweep beyond --max-wall-time: writes nothing" empty_dir "$work/o21"
+check "sweep within the default budget runs" run 0 sweep "$spin" --out "$work/o22"
+check "sweep: the estimate before starting" contains "$err" "sweep: 110 cases on"
+check "sweep: every case in the table" contains "$(wc -l <"$work/o22/sweep.csv")" "111"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

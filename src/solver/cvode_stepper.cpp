@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "stepper.hpp"
+#include "trackdyn/solver/cost.hpp"
 
 namespace trackdyn::sim {
 
@@ -61,7 +62,7 @@ class CvodeStepper final : public Stepper {
       check(CVodeInit(mem_, &CvodeStepper::rhs, t, y_), "CVodeInit");
       check(CVodeSStolerances(mem_, opt_.relative_tolerance, opt_.absolute_tolerance), "CVodeSStolerances");
       // Dense: n^2 doubles. A state this large (a fine shear-cell grid) is refused, not allocated.
-      if (static_cast<double>(n_) * static_cast<double>(n_) * 8.0 > 2e9)
+      if (static_cast<double>(n_) * static_cast<double>(n_) * 8.0 > kMaxIntegratorMemoryBytes)
         throw std::runtime_error("a dense Jacobian of " + std::to_string(n_) + " states needs more than 2 GB");
       a_ = SUNDenseMatrix(n_, n_, ctx_);
       ls_ = a_ ? SUNLinSol_Dense(y_, a_, ctx_) : nullptr;

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "stepper.hpp"
+#include "trackdyn/solver/cost.hpp"
 #include "trackdyn/core/error.hpp"
 
 namespace trackdyn::sim {
@@ -803,9 +804,69 @@ TimeScale fastest_time_scale(const Model& model) {
   return best;
 }
 
+std::string CostEstimate::text() const {
+  const double mb = memory_bytes / 1e6;
+  return fmt::format("at least {:.3g} steps ({}), {:.3g} right-hand sides of {} states, at least {:.3g} s of wall-clock "
+                     "time, {}",
+                     steps, limited_by, rhs, states, wall_s,
+                     mb >= 1.0 ? fmt::format("{:.3g} MB", mb) : fmt::format("{:.3g} kB", memory_bytes / 1e3));
+}
+
+CostEstimate estimate_cost(const SimulationOptions& options, const Model& model) {
+  const auto& io = options.integrator;
+  CostEstimate e;
+  e.states = model.state_variables().size();
+  const double n = static_cast<double>(e.states), T = options.duration_s;
+  double rhs_per_step = 7.0;  // dopri5: 6 stages (FSAL) + the error control's share; cvode: a Newton iteration or two
+  if (io.method == IntegrationMethod::FixedRk4) {
+    e.steps = T / io.fixed_step_s;
+    e.limited_by = fmt::format("duration_s = {:g} s / integrator.fixed_step_s = {:g} s", T, io.fixed_step_s);
+    rhs_per_step = 4.0 * 1.375;  // and every fourth step the two half steps of the step check
+  } else {
+    e.steps = T / io.max_step_s;
+    e.limited_by = fmt::format("duration_s = {:g} s / integrator.max_step_s = {:g} s", T, io.max_step_s);
+    if (io.method == IntegrationMethod::Cvode) rhs_per_step = 1.5;
+    // Dormand-Prince is stable for h |lambda| up to about 3.3 on the negative real axis: a time scale
+    // tau holds its steps below 3.3 tau, whatever the tolerances.
+    const TimeScale fast = io.method == IntegrationMethod::Dopri5 ? fastest_time_scale(model) : TimeScale{};
+    constexpr double kDopriStability = 3.3;
+    if (fast.seconds > 0.0 && T / (kDopriStability * fast.seconds) > e.steps) {
+      e.steps = T / (kDopriStability * fast.seconds);
+      e.limited_by = fmt::format("dopri5's stability limit 3.3 x {:.3g} s over duration_s = {:g} s, the fastest time "
+                                 "scale from {}",
+                                 fast.seconds, T, fast.origin);
+    }
+  }
+  e.rhs = e.steps * rhs_per_step;
+  e.wall_s = e.rhs * (kLeastSecondsPerRhs + kLeastSecondsPerStateRhs * n);
+  // The state and the method's work vectors (about 12 vectors of n), and cvode's dense Jacobian.
+  e.memory_bytes = 8.0 * 12.0 * n;
+  if (io.method == IntegrationMethod::Cvode) e.memory_bytes += 8.0 * n * n;  // (the LU overwrites it)
+  return e;
+}
+
 void check_budget(const SimulationOptions& options, const Model* model) {
   const auto& io = options.integrator;
   schema::validate(IntegratorOptions(io));
+  if (model) {
+    const CostEstimate e = estimate_cost(options, *model);
+    constexpr double kFar = 2.0;  // as the running projection: beyond twice the wall-clock budget
+    if (e.steps > io.max_steps && io.method != IntegrationMethod::FixedRk4)  // (fixed_rk4: named below)
+      throw ConfigError({}, "integrator.max_steps",
+                        fmt::format("this run needs {}, more than integrator.max_steps = {} (raise it to run anyway{})",
+                                    e.text(), io.max_steps,
+                                    io.method == IntegrationMethod::Dopri5 ? ", or use integrator.method: auto" : ""));
+    if (e.wall_s > kFar * io.max_wall_time_s)
+      throw ConfigError({}, "integrator.max_wall_time_s",
+                        fmt::format("this run needs {}, more than twice integrator.max_wall_time_s = {:g} s (raise it to "
+                                    "run anyway)",
+                                    e.text(), io.max_wall_time_s));
+    if (e.memory_bytes > kMaxIntegratorMemoryBytes)
+      throw ConfigError({}, "integrator.method",
+                        fmt::format("this run needs {}, more than the {:g} GB an integrator may hold (cvode's dense "
+                                    "Jacobian of {} states): use integrator.method: auto or dopri5, or fewer cells",
+                                    e.text(), kMaxIntegratorMemoryBytes / 1e9, e.states));
+  }
   if (io.method != IntegrationMethod::FixedRk4) return;
   if (io.stop_when_unstable)  // simulate() looks at the verdict between advance_to calls, which cut fixed steps
     throw ConfigError({}, "integrator.stop_when_unstable",
