@@ -236,7 +236,9 @@ check "1e6 s at 100 Hz exit 2" run 2 run "$bt" --set duration_s=1e6 --out "$work
 check "1e6 s writes nothing" empty_dir "$work/o_long"
 check "fixed step budget exit 2" run 2 run "$bt" --set integrator.method=fixed_rk4 --set integrator.fixed_step_s=1e-6 --set duration_s=100
 check "fixed step budget named" contains "$err" "integrator.fixed_step_s"
-check "step budget exhausted exit 1" run 1 run "$bt" --set integrator.max_steps=20
+check "step budget below the least steps: refused before the run" run 2 run "$bt" --set integrator.max_steps=20
+check "step budget refused with the estimate" contains "$err" "field 'integrator.max_steps': this run needs at least 200 steps"
+check "step budget exhausted exit 1" run 1 run "$bt" --set integrator.max_steps=250
 check "step budget names time and state" contains "$out" "state at t ="
 check "RK4 blow-up is an integrator failure" run 1 run "$bt" --set integrator.method=fixed_rk4 --set integrator.fixed_step_s=1
 check "study --steps 0 exit 2" run 2 study timestep "$bt" --steps 0 --out "$work/o_steps"

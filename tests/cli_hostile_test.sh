@@ -89,11 +89,10 @@ check "carrier inertia 7e-6: methods in the JSON" contains "$(cat "$work/o17/sum
 check "brake inertia 1e-9 answers" run 1 run "$speed7" --set drive.cletrac.brake_inertia_kgm2=1e-9 -q
 check "brake inertia 1e-9 named in the warning" contains "$err" "field 'drive.cletrac.brake_inertia_kgm2': value 1e-09"
 check "brake inertia 1e-9 says why" contains "$err" "too stiff"
+check "brake inertia 1e-9: the failure names the fastest time scale" contains "$err" "fastest time scale the model knows is"
+check "brake inertia 1e-9: the parameter in the time scale" contains "$err" "from drive.cletrac.brake_inertia_kgm2 = 1e-09 kg m^2"
 check "shear modulus 1e-7 m answers" run 1 run "$cells" --set contact.shear_cells.shear_modulus_m=1e-7 -q
 check "shear modulus 1e-7 m says why" contains "$err" "shear moduli"
-# ---- the failure names the fastest time scale and the parameter that sets it ----
-check "brake inertia 1e-9: the time scale names it" contains "$err" "fastest time scale the model knows is"
-check "brake inertia 1e-9: the parameter in the time scale" contains "$err" "from drive.cletrac.brake_inertia_kgm2 = 1e-09 kg m^2"
 check "shear modulus 1e-7 m: the parameter in the time scale" contains "$err" "from contact shear_modulus_m = 1e-07 m against a belt speed of"
 check "64 x 64 cells per shoe: projected" run 1 run "$cells" --set contact.shear_cells.cells_along=64 \
   --set contact.shear_cells.cells_across=64 --set integrator.max_wall_time_s=1

@@ -69,11 +69,13 @@ double BristleContact::stored_energy_J(std::span<const double> z, const TrackLoa
 SlipCoupling BristleContact::slip_coupling(double load_N) const {
   SlipCoupling c;
   c.stiffness_N_per_m = b_.stiffness_per_m * load_N;
-  c.stiffness_origin = fmt::format("bristle stiffness_per_m = {:g} 1/m on a track load of {:.3g} N ({:.3g} N/m)",
+  c.stiffness_origin = fmt::format("bristle stiffness_per_m = {:g} 1/m on a track load of {:.3g} N ({:.3g} N/m) (while the "
+                                   "pads stick)",
                                    b_.stiffness_per_m, load_N, c.stiffness_N_per_m);
   if (b_.damping_s_per_m > 0.0) {
     c.damping_Ns_per_m = b_.damping_s_per_m * load_N;
-    c.damping_origin = fmt::format("bristle damping_s_per_m = {:g} s/m on a track load of {:.3g} N ({:.3g} N s/m)",
+    c.damping_origin = fmt::format("bristle damping_s_per_m = {:g} s/m on a track load of {:.3g} N ({:.3g} N s/m) (while the "
+                                   "pads stick)",
                                    b_.damping_s_per_m, load_N, c.damping_Ns_per_m);
   }
   return c;
@@ -84,8 +86,8 @@ std::vector<sim::TimeScale> BristleContact::time_scales(double /*load_N*/, doubl
   const double mu = std::max(p_.mu_longitudinal, p_.mu_lateral);
   if (!(speed_mps > 0.0) || !(mu > 0.0)) return {};
   return {{mu / (b_.stiffness_per_m * speed_mps),
-           fmt::format("bristle stiffness_per_m = {:g} 1/m with mu {:g} at a sliding speed of {:g} m/s (relaxation of "
-                       "the bristles, mu / (sigma0 V))",
+           fmt::format("bristle stiffness_per_m = {:g} 1/m with mu {:g} at a sliding speed of {:g} m/s (while the pads "
+                       "slide that fast: relaxation of the bristles, mu / (sigma0 V))",
                        b_.stiffness_per_m, mu, speed_mps)}};
 }
 

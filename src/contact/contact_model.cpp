@@ -34,7 +34,7 @@ SlipCoupling ContactModel::slip_coupling(double load_N) const {
   SlipCoupling c;
   c.damping_Ns_per_m = g.mu_longitudinal * load_N / g.regularisation_speed_mps;
   c.damping_origin = fmt::format("contact regularisation_speed_mps = {:g} m/s (slip damping mu {:g} x track load {:.3g} N / "
-                                 "regularisation speed = {:.3g} N s/m)",
+                                 "regularisation speed = {:.3g} N s/m) (while the road wheels slide slower than it)",
                                  g.regularisation_speed_mps, g.mu_longitudinal, load_N, c.damping_Ns_per_m);
   return c;
 }

@@ -589,11 +589,15 @@ SlipCoupling ShearCellsContact::slip_coupling(double strength_N, const std::stri
   const double K = params_.shear_modulus_m;
   SlipCoupling c;
   c.stiffness_N_per_m = strength_N / K;
-  c.stiffness_origin = fmt::format("{} = {:g} m (initial shear stiffness {} / K = {:.3g} N/m)", modulus, K,
+  c.stiffness_origin = fmt::format("{} = {:g} m (initial shear stiffness {} / K = {:.3g} N/m) (while the shear states "
+                                   "are far from saturation)",
+                                   modulus, K,
                                    strength_words, c.stiffness_N_per_m);
   if (damping_time_s_ > 0.0) {
     c.damping_Ns_per_m = c.stiffness_N_per_m * damping_time_s_;
-    c.damping_origin = fmt::format("{} = {:g} m with damping_ratio {:g} (shear damping {:.3g} N s/m)", modulus, K,
+    c.damping_origin = fmt::format("{} = {:g} m with damping_ratio {:g} (shear damping {:.3g} N s/m) (while the shear "
+                                   "states change)",
+                                   modulus, K,
                                    params_.damping_ratio, c.damping_Ns_per_m);
   }
   return c;
@@ -603,8 +607,8 @@ std::vector<sim::TimeScale> ShearCellsContact::time_scales(double speed_mps, con
   std::vector<sim::TimeScale> out;
   if (params_.formulation != ShearFormulation::Transport || !(speed_mps > 0.0)) return out;
   const double K = params_.shear_modulus_m;
-  out.push_back({K / speed_mps, fmt::format("{} = {:g} m against a belt speed of {:g} m/s (relaxation of the shear "
-                                            "states, K / V)",
+  out.push_back({K / speed_mps, fmt::format("{} = {:g} m against a belt speed of {:g} m/s (while the cells slide "
+                                            "that fast: relaxation of the shear states, K / V)",
                                             modulus, K, speed_mps)});
   out.push_back({dx_ / speed_mps, fmt::format("cells of {:.3g} m (shoe_pitch_m {:g} m / cells_along {}) passing at {:g} "
                                               "m/s (transport of the shear states)",

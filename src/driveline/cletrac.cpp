@@ -272,7 +272,8 @@ std::vector<sim::TimeScale> CletracDrive::do_time_scales() const {
   const double Jc = p_.carrier_inertia_kgm2, Jb = p_.brake_inertia_kgm2;
   return {{Jc * Jb / (Jc + Jb) * p_.brake_regularisation_radps / cap,
            fmt::format("drive.cletrac.brake_regularisation_radps = {:g} rad/s with brake_inertia_kgm2 = {:g} kg m^2, "
-                       "carrier_inertia_kgm2 = {:g} kg m^2 and a brake torque of {:.3g} N m (regularised brake law)",
+                       "carrier_inertia_kgm2 = {:g} kg m^2 and a brake torque of {:.3g} N m (while the drum turns slower "
+                       "than brake_regularisation_radps: regularised brake law)",
                        p_.brake_regularisation_radps, Jb, Jc, cap)}};
 }
 

@@ -819,6 +819,15 @@ std::string CostEstimate::text() const {
                      mb >= 1.0 ? fmt::format("{:.3g} MB", mb) : fmt::format("{:.3g} kB", memory_bytes / 1e3));
 }
 
+TimeScale fastest_bounding_time_scale(const Model& model) {
+  TimeScale best;
+  for (auto& s : model.time_scales())
+    if (s.seconds > 0.0 && s.origin.find(kWhileMarker) == std::string::npos &&
+        (best.seconds == 0.0 || s.seconds < best.seconds))
+      best = std::move(s);
+  return best;
+}
+
 CostEstimate estimate_cost(const SimulationOptions& options, const Model& model) {
   const auto& io = options.integrator;
   CostEstimate e;
@@ -835,7 +844,7 @@ CostEstimate estimate_cost(const SimulationOptions& options, const Model& model)
     if (io.method == IntegrationMethod::Cvode) rhs_per_step = 1.5;
     // Dormand-Prince is stable for h |lambda| up to about 3.3 on the negative real axis: a time scale
     // tau holds its steps below 3.3 tau, whatever the tolerances.
-    const TimeScale fast = io.method == IntegrationMethod::Dopri5 ? fastest_time_scale(model) : TimeScale{};
+    const TimeScale fast = io.method == IntegrationMethod::Dopri5 ? fastest_bounding_time_scale(model) : TimeScale{};
     constexpr double kDopriStability = 3.3;
     if (fast.seconds > 0.0 && T / (kDopriStability * fast.seconds) > e.steps) {
       e.steps = T / (kDopriStability * fast.seconds);
@@ -886,7 +895,7 @@ void check_budget(const SimulationOptions& options, const Model* model) {
   // RK4 is stable for h |lambda| up to about 2.8 (2.83 on the imaginary axis, 2.79 on the real one):
   // a step beyond it diverges whatever the physics, so it is refused with the time scale that sets it.
   if (!model) return;
-  const TimeScale fast = fastest_time_scale(*model);
+  const TimeScale fast = fastest_bounding_time_scale(*model);
   constexpr double kRk4Stability = 2.5;  // a margin below 2.8
   if (fast.seconds > 0.0 && io.fixed_step_s > kRk4Stability * fast.seconds)
     throw ConfigError({}, "integrator.fixed_step_s",

@@ -24,6 +24,13 @@ struct CostEstimate {
   std::string limited_by;  // what sets the least steps, in words
   std::string text() const;  // "at least 2e+06 steps (...), 1.4e+07 right-hand sides of 8 states, ..."
 };
+// A time scale that holds only in part of the state space (a friction law in its linear range near zero
+// sliding, a relaxation at a sliding speed) says so in its origin with this marker, "(while ...)": it is
+// named in messages but bounds no step (a fixed RK4 step or dopri5's stability limit), since the run may
+// spend no time there (the brake turns leave the regularised range at once and run on RK4 at 0.01 s).
+inline constexpr const char* kWhileMarker = " (while ";
+// The fastest of the model's time scales that hold everywhere (none: seconds 0).
+TimeScale fastest_bounding_time_scale(const Model& model);
 inline constexpr double kLeastSecondsPerRhs = 5e-8, kLeastSecondsPerStateRhs = 2e-9;
 inline constexpr double kMaxIntegratorMemoryBytes = 2e9;  // cvode's dense Jacobian beyond this is refused
 CostEstimate estimate_cost(const SimulationOptions& options, const Model& model);
