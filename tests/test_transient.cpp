@@ -417,9 +417,10 @@ TEST(Transient, BadScenarioInputsAreConfigErrors) {
 }
 
 TEST(Transient, IntegratorFailureIsAStatusWithTimeAndState) {
-  // A step budget far too small for the run: the integrator layer must stop with a failure status that
+  // A step budget too small for the run (above the 200 least steps check_budget refuses up front): the
+  // integrator layer must stop with a failure status that
   // names the time and the state, and keep the samples written before it.
-  auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml", {"integrator.max_steps=20"});
+  auto run = prepare_run(kScenarios + "brake_turn_kb1.3.yaml", {"integrator.max_steps=250"});
   int samples = 0;
   run.options.output_interval_s = 0.01;
   const auto r = simulate(run.model, *run.drive, run.options, [&](const Sample&) { ++samples; });
