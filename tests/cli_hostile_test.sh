@@ -101,8 +101,11 @@ check "carrier inertia 7e-6: methods in the JSON" contains "$(cat "$work/o17/sum
 check "brake inertia 1e-9 answers" run 1 run "$speed7" --set drive.cletrac.brake_inertia_kgm2=1e-9 -q
 check "brake inertia 1e-9 named in the warning" contains "$err" "field 'drive.cletrac.brake_inertia_kgm2': value 1e-09"
 check "brake inertia 1e-9 says why" contains "$err" "too stiff"
+check "brake inertia 1e-9: the failure names the fastest time scale" contains "$err" "fastest time scale the model knows is"
+check "brake inertia 1e-9: the parameter in the time scale" contains "$err" "from drive.cletrac.brake_inertia_kgm2 = 1e-09 kg m^2"
 check "shear modulus 1e-7 m answers" run 1 run "$cells" --set contact.shear_cells.shear_modulus_m=1e-7 -q
 check "shear modulus 1e-7 m says why" contains "$err" "shear moduli"
+check "shear modulus 1e-7 m: the parameter in the time scale" contains "$err" "from contact shear_modulus_m = 1e-07 m against a belt speed of"
 check "64 x 64 cells per shoe: projected" run 1 run "$cells" --set contact.shear_cells.cells_along=64 \
   --set contact.shear_cells.cells_across=64 --set integrator.max_wall_time_s=1
 check "64 x 64 cells: the projection" contains "$out" "projected to need"
@@ -114,6 +117,24 @@ for kb in 1.3:336 1.4:297 1.5:284; do  # the bundled brake turns stay on dopri5 
   check "brake turn kb ${kb%%:*}: ${kb##*:} steps" contains "$out" "  ${kb##*:} steps, "
   check "brake turn kb ${kb%%:*}: no switch" lacks "$out" "cvode"
 done
+
+# ---- the cost is estimated before a run (and a sweep) starts: refused beyond the budget with the estimate ----
+bt="$ex/scenarios/brake_turn_kb1.3.yaml"
+check "1e5 s in 1 ms steps: refused at once" run 2 run "$bt" --set duration_s=1e5 --set integrator.max_step_s=1e-3 --out "$work/o20"
+check "1e5 s in 1 ms steps: the estimate" contains "$err" "field 'integrator.max_steps': this run needs at least 1e+08 steps (duration_s = 100000 s / integrator.max_step_s = 0.001 s)"
+check "1e5 s in 1 ms steps: writes nothing" empty_dir "$work/o20"
+check "1e5 s, max_steps raised: refused on wall time" run 2 run "$bt" --set duration_s=1e5 --set integrator.max_step_s=1e-3 \
+  --set integrator.max_steps=1000000000
+check "1e5 s, max_steps raised: names the budget" contains "$err" "more than twice integrator.max_wall_time_s = 20 s (raise it to run anyway)"
+spin="$work/spin.yaml"; sed -e "s#\.\./scenarios/#$ex/scenarios/#" "$ex/studies/spin_out_map.yaml" >"$spin"
+check "sweep beyond --max-wall-time: refused" run 2 sweep "$spin" --max-wall-time 0.01 --out "$work/o21"
+check "sweep beyond --max-wall-time: the estimate" contains "$err" "110 cases on"
+check "sweep beyond --max-wall-time: from the pilot cases" contains "$err" "ms per case on average over 8 cases spread over the study"
+check "sweep beyond --max-wall-time: the option" contains "$err" "more than --max-wall-time = 0.01 s"
+check "sweep beyond --max-wall-time: writes nothing" empty_dir "$work/o21"
+check "sweep within the default budget runs" run 0 sweep "$spin" --out "$work/o22"
+check "sweep: the estimate before starting" contains "$err" "sweep: 110 cases on"
+check "sweep: every case in the table" contains "$(wc -l <"$work/o22/sweep.csv")" "111"
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
