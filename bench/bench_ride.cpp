@@ -36,7 +36,7 @@ static void BM_RideGradeE(benchmark::State& state) {
     state.counters["distance_m"] = res.final_state.size() > 4 ? res.final_state[4] : 0.0;
   }
 }
-BENCHMARK(BM_RideGradeE)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RideGradeE)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
 
 // Building the model: ISO 8608 synthesis on the terrain grid + static equilibrium.
 static void BM_RideBuild(benchmark::State& state) {
