@@ -268,19 +268,24 @@ RideModel::RideModel(RideSetup setup) : s_(std::move(setup)) {
   solve_static();
 }
 
+namespace {
+// True when the sprocket speed is set from outside (input 0 not NaN).
+bool speed_set(const sim::ModelData& d) { return !d.inputs.empty() && !std::isnan(d.inputs[0]); }
+}  // namespace
+
 // The sprocket speed: the input when set from outside, else the drive's cubic STEP.
 double RideModel::omega(double t, const sim::ModelData& d) const {
-  return !d.inputs.empty() && !std::isnan(d.inputs[0]) ? d.inputs[0] : s_.drive.sprocket_speed(t);
+  return speed_set(d) ? d.inputs[0] : s_.drive.sprocket_speed(t);
 }
 
 double RideModel::omega_rate(double t, const sim::ModelData& d) const {
-  return !d.inputs.empty() && !std::isnan(d.inputs[0]) ? 0.0 : s_.drive.sprocket_acceleration(t);
+  return speed_set(d) ? 0.0 : s_.drive.sprocket_acceleration(t);
 }
 
 // Forward speed: the state (slip_model dynamic, or prescribed on the schedule, where the state follows
 // (1 - i) r omega exactly), or (1 - i) r omega of the input (prescribed slip with a speed set from outside).
 double RideModel::speed(double t, std::span<const double> x, const sim::ModelData& d) const {
-  if (s_.drive.slip_model == SlipModel::Prescribed && !d.inputs.empty() && !std::isnan(d.inputs[0]))
+  if (s_.drive.slip_model == SlipModel::Prescribed && speed_set(d))
     return (1.0 - s_.drive.slip) * s_.vehicle.sprocket_pitch_radius_m * omega(t, d);
   return x[kV];
 }
