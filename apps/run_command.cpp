@@ -77,7 +77,7 @@ struct CellMaps {
     if (times.empty()) return {};
     return {times, [this](const sim::Sample& s) {
               files.emplace_back(fmt::format("cells_t{}.csv", s.t), dynamics::cell_map_csv(dynamics::cell_map(*model, s.t, s.x, s.mode)));
-            }};
+            }, {}};
   }
   void write(const OutputDir& out) const {
     for (const auto& [name, text] : files) out.write(name, text);
@@ -97,6 +97,47 @@ double CellMaps::bytes_estimate() const {
   return static_cast<double>(times.size()) * static_cast<double>(rows_per_map + 1) * kCsvBytesPerValue *
          static_cast<double>(dynamics::cell_map_columns().size());
 }
+
+// The model's memory maps (e.g. rut_map.csv of a soft-soil run: sim::Model::memory_maps), written
+// with --out as <name>.csv from the data the run ended with; listed in summary.json.
+struct MemoryMaps {
+  std::vector<sim::MemoryMapInfo> info;
+  std::vector<std::vector<double>> rows;  // filled at the end of the run
+
+  static MemoryMaps plan(const analysis::PreparedScenario& prep, bool has_out) {
+    MemoryMaps m;
+    if (has_out) m.info = prep.model->memory_maps();
+    return m;
+  }
+  // A map's largest size (its max_rows), estimated as timeseries.csv is.
+  static double bytes_estimate(const sim::MemoryMapInfo& i) {
+    return (static_cast<double>(i.max_rows) + 1.0) * kCsvBytesPerValue * static_cast<double>(i.columns.size());
+  }
+  // Adds the collection at the end of the run to `s`.
+  void attach(sim::Snapshots& s, const sim::Model& model) {
+    if (info.empty()) return;
+    s.at_end = [this, &model](const sim::ModelData& d) {
+      rows.clear();
+      for (std::size_t k = 0; k < info.size(); ++k) rows.push_back(model.memory_map(k, d));
+    };
+  }
+  std::size_t row_count(std::size_t k) const {
+    return k < rows.size() && !info[k].columns.empty() ? rows[k].size() / info[k].columns.size() : 0;
+  }
+  void write(const OutputDir& out) const {
+    for (std::size_t k = 0; k < info.size(); ++k)
+      out.write(info[k].name + ".csv", io::table_csv(info[k].columns, k < rows.size() ? rows[k] : std::vector<double>{}));
+  }
+  nlohmann::json json() const {
+    nlohmann::json j = nlohmann::json::object();
+    for (std::size_t k = 0; k < info.size(); ++k) {
+      auto columns = nlohmann::json::array();
+      for (const auto& v : info[k].columns) columns.push_back({{"name", v.name}, {"unit", v.unit}, {"doc", v.doc}});
+      j[info[k].name] = {{"file", info[k].name + ".csv"}, {"doc", info[k].doc}, {"rows", row_count(k)}, {"columns", columns}};
+    }
+    return j;
+  }
+};
 
 // Streams rows to DIR/name.tmp and renames on close: memory stays flat however long the run.
 class CsvStream {
@@ -214,7 +255,7 @@ std::vector<std::size_t> chosen_columns(const std::vector<std::string>& names, c
 // Output decided before starting, against --max-csv-bytes: timeseries.csv (rows on the grid, events add
 // a few) and the cell maps (every cell of both tracks at each time), at a generous width per value.
 void check_output_bytes(const RunOptions& o, const std::string& scenario, const analysis::PreparedScenario& prep,
-                        const CellMaps& maps, std::size_t outputs) {
+                        const CellMaps& maps, const MemoryMaps& memory, std::size_t outputs) {
   const double interval = prep.setup.output_interval_s;
   const double rows_est = interval > 0.0 ? prep.setup.duration_s / interval + 2.0 : 2.0;
   const double csv_bytes = rows_est * kCsvBytesPerValue * static_cast<double>(outputs + 1);
@@ -230,6 +271,15 @@ void check_output_bytes(const RunOptions& o, const std::string& scenario, const 
                                  "(contact.shear_cells.cells_along, cells_across)",
                                  scenario, o.cell_maps, maps.times.size(), maps.rows_per_map, bytes_text(map_bytes),
                                  bytes_text(csv_bytes + map_bytes), bytes_text(o.max_csv_bytes)));
+  double total = csv_bytes + map_bytes;
+  for (const auto& i : memory.info) {
+    const double b = MemoryMaps::bytes_estimate(i);
+    total += b;
+    if (total > o.max_csv_bytes)
+      throw UsageError(fmt::format("{}: {}.csv can hold up to {} of CSV ({}; {} with the other files), more than "
+                                   "--max-csv-bytes = {}: lower that budget or raise --max-csv-bytes",
+                                   scenario, i.name, bytes_text(b), i.budget, bytes_text(total), bytes_text(o.max_csv_bytes)));
+  }
 }
 
 int run_scenario(const RunOptions& o) {
@@ -266,10 +316,11 @@ int run_scenario(const RunOptions& o) {
     throw e.with_file(o.scenario);
   }
   CellMaps maps = CellMaps::plan(o.cell_maps, prep, !o.out_dir.empty());
+  MemoryMaps memory = MemoryMaps::plan(prep, !o.out_dir.empty());
   std::unique_ptr<OutputDir> out;
   std::unique_ptr<CsvStream> csv;
   if (!o.out_dir.empty()) {
-    check_output_bytes(o, o.scenario, prep, maps, outputs.size());
+    check_output_bytes(o, o.scenario, prep, maps, memory, outputs.size());
     check_output_folder(o.out_dir);
     out = std::make_unique<OutputDir>(o.out_dir);
     csv = std::make_unique<CsvStream>(o.out_dir, "timeseries.csv");
@@ -293,9 +344,11 @@ int run_scenario(const RunOptions& o) {
   auto on_progress = [&](double f) { fmt::print(stderr, "\r  simulating {:5.1f} %", 100.0 * f); };
   const double c0 = cpu_seconds();
   // With --columns only those outputs (and the summary's) are computed at a sample.
+  sim::Snapshots snapshots = maps.snapshots();
+  memory.attach(snapshots, model);
   const auto outcome = analysis::run_prepared(prep, csv ? sim::SampleObserver(on_sample) : sim::SampleObserver(),
                                               tty ? sim::ProgressObserver(on_progress) : sim::ProgressObserver(),
-                                              maps.snapshots(), kept);
+                                              snapshots, kept);
   const auto& res = outcome.result;
   const double cpu = cpu_seconds() - c0;
   if (tty) fmt::print(stderr, "\r                          \r");
@@ -335,8 +388,10 @@ int run_scenario(const RunOptions& o) {
   j["columns"] = columns;
   j["provenance"] = provenance(o.sets);
   if (!maps.times.empty()) j["cell_maps"] = maps.json();
+  if (!memory.info.empty()) j["memory_maps"] = memory.json();
   if (out) {
     maps.write(*out);
+    memory.write(*out);
     out->write("summary.json", j.dump(2) + "\n");
     write_echo(*out, prep, j["provenance"]["utc_time"].get<std::string>());
   }
@@ -368,7 +423,11 @@ int run_scenario(const RunOptions& o) {
       return kPlotFailed;
     }
   }
-  if (!o.quiet && out) fmt::print("  wrote {}/timeseries.csv, summary.json{}\n", o.out_dir, o.plot ? " and PNG plots" : "");
+  if (!o.quiet && out) {
+    std::string also;
+    for (const auto& i : memory.info) also += ", " + i.name + ".csv";
+    fmt::print("  wrote {}/timeseries.csv{}, summary.json{}\n", o.out_dir, also, o.plot ? " and PNG plots" : "");
+  }
   if (status == sim::Status::IntegratorFailed) {
     if (o.quiet) fmt::print(stderr, "trackdyn: integrator failed: {}\n", message);
     return kInternal;
@@ -391,7 +450,8 @@ int run_scenarios(const RunOptions& o) {
     const auto prep = analysis::prepare_scenario(f, o.sets);
     const CellMaps maps = CellMaps::plan(o.cell_maps, prep, !o.out_dir.empty());
     const auto kept = chosen_columns(o.columns, *prep.model, f);  // as run_scenario checks them, impossible or not
-    if (!o.out_dir.empty()) check_output_bytes(o, f, prep, maps, io::OutputCsv(*prep.model, kept).variables().size());
+    if (!o.out_dir.empty())
+      check_output_bytes(o, f, prep, maps, MemoryMaps::plan(prep, true), io::OutputCsv(*prep.model, kept).variables().size());
   }
   if (!o.out_dir.empty()) check_output_folder(o.out_dir);
   int worst = kOk;

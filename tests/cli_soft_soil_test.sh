@@ -16,6 +16,16 @@ check "soil columns" contains "$(head -1 "$work/turn/timeseries.csv")" "left_sin
 check "drawbar pull column" contains "$(head -1 "$work/turn/timeseries.csv")" "right_drawbar_pull_N"
 check "soil echoed" test -s "$work/turn/soil.yaml"
 check "soil in the summary" contains "$(cat "$work/turn/summary.json")" '"LETE sand"'
+check "rut map written" test -s "$work/turn/rut_map.csv"
+check "rut map header" contains "$(head -1 "$work/turn/rut_map.csv")" "X_m,Y_m,rut_depth_m,max_pressure_Pa"
+check "rut map listed" contains "$(cat "$work/turn/summary.json")" '"rut_map.csv"'
+check "rut map rows counted" test "$(($(wc -l < "$work/turn/rut_map.csv") - 1))" -gt 100
+check "rut map too large" run 2 run "$turn" --set duration_s=3 --out "$work/big" --max-csv-bytes 3e6
+check "rut map budget named" contains "$err" "max_grid_tiles"
+check "rut map refusal writes nothing" absent "$work/big"
+check "smaller grid budget fits" run 0 run "$turn" --set duration_s=3 --set contact.soft_soil.max_grid_tiles=16 --out "$work/small" -q --max-csv-bytes 3e6
+check "hard ground has no rut map" run 0 run "$scen/m113_steady_turn.yaml" --set duration_s=1 --out "$work/hard" -q
+check "no rut map on hard ground" absent "$work/hard/rut_map.csv"
 check "columns listed" run 0 columns "$turn"
 check "columns have units" contains "$out" "left_compaction_resistance_N"
 check "bogged down" run 3 run "$turn" --set soil=../soils/snow_us.yaml --out "$work/snow" -q

@@ -85,7 +85,7 @@ TEST(StepApi, SnapshotsLeaveTheRunUnchanged) {
   const auto keep = [](Rows& r) { return [&r](const sim::Sample& s) { r.emplace_back(s.t, std::vector<double>(s.x.begin(), s.x.end())); }; };
   const auto a = sim::simulate(*prep.model, opt, keep(plain));
   Rows snaps;
-  const auto b = sim::simulate(*prep.model, opt, keep(with), {}, nullptr, {{0.0, 0.5555, 2.0, 3.3333}, keep(snaps)});
+  const auto b = sim::simulate(*prep.model, opt, keep(with), {}, nullptr, {{0.0, 0.5555, 2.0, 3.3333}, keep(snaps), {}});
   EXPECT_EQ(a.stats.steps, b.stats.steps);
   EXPECT_EQ(a.final_state, b.final_state);
   ASSERT_EQ(plain.size(), with.size());
@@ -102,9 +102,9 @@ TEST(StepApi, SnapshotsLeaveTheRunUnchanged) {
       ++on_grid;
     }
   EXPECT_EQ(on_grid, 1);
-  EXPECT_THROW(sim::simulate(*prep.model, opt, {}, {}, nullptr, {{-1.0}, {}}), ConfigError);
-  EXPECT_THROW(sim::simulate(*prep.model, opt, {}, {}, nullptr, {{2.0, 1.0}, {}}), ConfigError);
-  EXPECT_THROW(sim::simulate(*prep.model, opt, {}, {}, nullptr, {{opt.duration_s + 1.0}, {}}), ConfigError);
+  EXPECT_THROW(sim::simulate(*prep.model, opt, {}, {}, nullptr, {{-1.0}, {}, {}}), ConfigError);
+  EXPECT_THROW(sim::simulate(*prep.model, opt, {}, {}, nullptr, {{2.0, 1.0}, {}, {}}), ConfigError);
+  EXPECT_THROW(sim::simulate(*prep.model, opt, {}, {}, nullptr, {{opt.duration_s + 1.0}, {}, {}}), ConfigError);
 }
 
 TEST(StepApi, UnevenStepsGiveTheSameSamplesAndVerdict) {

@@ -1259,7 +1259,7 @@ TEST(ShearCellsScenarios, CellMapsSumToTheTrackForces) {
                                     const std::string csv = dynamics::cell_map_csv(rows);
                                     EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), rows.size() + 1);
                                     ++maps;
-                                  }});
+                                  }, {}});
   EXPECT_EQ(res.status, sim::Status::Completed);
   EXPECT_EQ(maps, 4);
   const auto other = analysis::prepare_scenario(TRACKDYN_EXAMPLES_DIR "/scenarios/shear_cells_step_steer_10mps.yaml",

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -318,4 +319,110 @@ TEST(RutGrid, InterpolatesPressesRectanglesAndStaysBounded) {
   g.press_node(1e300, -1e300, 0.1, 1.0);
   EXPECT_EQ(g.rut_depth(1e300, -1e300), 0.0);
   EXPECT_EQ(g.rut_depth(std::nan(""), 0.0), 0.0);
+}
+
+// rut_depths_along() reads what rut_depth() reads at each point of the line (also across tiles and
+// tile edges), and says when no point lies on pressed ground.
+TEST(RutGrid, DepthsAlongALineAreThePointDepths) {
+  soft::RutGrid g(0.05);
+  g.press(1.0, 0.3, std::cos(0.4), std::sin(0.4), 1.4, 0.3, 0.03, 1.0);  // across several tiles
+  std::vector<double> out(60);
+  const double X0 = -0.3, Y0 = -0.2, dX = 0.047, dY = 0.021;
+  ASSERT_TRUE(g.rut_depths_along(X0, Y0, dX, dY, out.size(), out.data()));
+  int pressed = 0;
+  for (std::size_t p = 0; p < out.size(); ++p) {
+    const double t = static_cast<double>(p);
+    EXPECT_NEAR(out[p], g.rut_depth(X0 + t * dX, Y0 + t * dY), 1e-12) << p;
+    pressed += out[p] > 0.0;
+  }
+  EXPECT_GT(pressed, 10);
+  EXPECT_FALSE(g.rut_depths_along(50.0, 50.0, 0.05, 0.0, out.size(), out.data()));
+}
+
+// A track sliding sideways (no motion along it) leaves the ground it swept behind its trailing side
+// edge: the whole swept strip is a rut of the track's sinkage, the ground ahead of it is not touched.
+TEST(SoftSoil, ATrackSlidingSidewaysLeavesTheGroundItSwept) {
+  const soft::Soil s = test_soil();
+  const SoftSoilContact c = make(s, 2, 2);
+  const double W = 60000.0, V = 0.5, dt = 0.01, p = W / (kWidth * kLength);
+  const double z0 = bekker_sinkage(s, kWidth, p);
+  soft::RutGrid ruts(0.05);
+  std::vector<double> x(c.state_size(), 0.0), dx(x.size());
+  double Y = 0.0;
+  for (int i = 0; i < 400; ++i, Y += V * dt) {  // 2 m to the left (+Y), heading along X
+    const TrackKinematics k{0.0, V, 0.0, 0.0, 0.0, Y, 0.0, &ruts};
+    const TrackForces f = c.evaluate(k, {W, 0.0, 0.0}, x, dx);
+    c.press(k, {W, 0.0, f.longitudinal_N}, x, dt, ruts);
+  }
+  // Swept: from the start position's right edge (Y = -b/2) to the end position's right edge.
+  for (double Yq : {-0.2, 0.0, 0.5, 1.0, 1.5, 1.7})
+    for (double Xq : {-1.2, 0.0, 1.1}) EXPECT_NEAR(ruts.rut_depth(Xq, Yq), z0, 2e-3 * z0) << Xq << ", " << Yq;
+  EXPECT_EQ(ruts.rut_depth(0.0, Y + 0.5 * kWidth + 0.1), 0.0);  // ahead of the track
+  EXPECT_EQ(ruts.rut_depth(0.0, -0.5 * kWidth - 0.1), 0.0);     // beyond where it started
+  EXPECT_EQ(ruts.rut_depth(0.5 * kLength + 0.1, 1.0), 0.0);     // beyond its ends
+}
+
+// The planar model's rut map (sim::Model::memory_maps, `trackdyn run --out` writes it as rut_map.csv)
+// is the terrain memory where the run ended: both tracks' ruts along their paths, as deep as the
+// sinkage the tracks reported, nothing beside them.
+TEST(SoftSoilPlanar, TheRutMapHoldsBothTracksRutsAlongThePath) {
+  const auto prep = analysis::prepare_scenario(kScenarios + "soft_m113_lete_sand_steady_turn.yaml", {"duration_s=6"});
+  const sim::Model& model = *prep.model;
+  const auto maps = model.memory_maps();
+  ASSERT_EQ(maps.size(), 1u);
+  EXPECT_EQ(maps[0].name, "rut_map");
+  ASSERT_EQ(maps[0].columns.size(), 4u);
+  EXPECT_EQ(maps[0].columns[2].name, "rut_depth_m");
+  std::vector<double> rows;
+  const auto& outs = model.output_variables();
+  const std::size_t ix = *find_variable(outs, "x_m"), iy = *find_variable(outs, "y_m"), ih = *find_variable(outs, "heading_rad");
+  const std::size_t zl = *find_variable(outs, "left_sinkage_max_m"), zr = *find_variable(outs, "right_sinkage_max_m");
+  struct Pose {
+    double t, X, Y, psi;
+  };
+  std::vector<Pose> path;
+  double deepest = 0.0;
+  sim::Snapshots snaps;
+  snaps.at_end = [&](const sim::ModelData& d) { rows = model.memory_map(0, d); };
+  const auto r = sim::simulate(model, prep.options(),
+                               [&](const sim::Sample& s) {
+                                 path.push_back({s.t, s.y[ix], s.y[iy], s.y[ih]});
+                                 deepest = std::max({deepest, s.y[zl], s.y[zr]});
+                               },
+                               {}, nullptr, snaps);
+  ASSERT_EQ(r.status, sim::Status::Completed) << r.message;
+  ASSERT_FALSE(rows.empty());
+  ASSERT_EQ(rows.size() % 4, 0u);
+  EXPECT_LE(rows.size() / 4, maps[0].max_rows);
+  double map_deepest = 0.0;
+  for (std::size_t k = 0; k < rows.size(); k += 4) {
+    EXPECT_GE(rows[k + 2], 0.0);
+    map_deepest = std::max(map_deepest, rows[k + 2]);
+  }
+  EXPECT_NEAR(map_deepest, deepest, 5e-3 * deepest);  // the rut is the deepest sinkage (kept in single precision)
+  // The ground each track's centre and rear end stood on at t = 3 s (left since: the patch is on the
+  // far side of the circle at 6 s) is rutted; ground 2 m outside the outer track then is not.
+  const dynamics::PlanarVehicle& v = dynamic_cast<const dynamics::PlanarModel&>(model).vehicle();
+  auto depth_at = [&](double X, double Y) {
+    double best = 1e9, z = -1.0;
+    for (std::size_t k = 0; k < rows.size(); k += 4) {
+      const double d = std::hypot(rows[k] - X, rows[k + 1] - Y);
+      if (d < best) best = d, z = rows[k + 2];
+    }
+    return best < 0.05 ? z : 0.0;  // the nearest pressed node within a grid spacing, else virgin ground
+  };
+  const auto at3 = std::find_if(path.begin(), path.end(), [](const Pose& q) { return q.t >= 3.0; });
+  ASSERT_NE(at3, path.end());
+  const double c = std::cos(at3->psi), sn = std::sin(at3->psi);
+  auto ground = [&](double bx, double by) { return std::array<double, 2>{at3->X + c * bx - sn * by, at3->Y + sn * bx + c * by}; };
+  const double half = 0.5 * v.track.contact_length_m;
+  for (const double side : {0.5, -0.5}) {
+    const double by = side * v.gauge_m - v.cog_y_m;
+    for (const double bx : {-v.cog_x_m, -v.cog_x_m - half + 0.1}) {
+      const auto P = ground(bx, by);
+      EXPECT_GT(depth_at(P[0], P[1]), 0.3 * deepest) << "track " << side << " at x " << bx;
+    }
+  }
+  const auto out_there = ground(-v.cog_x_m, -0.5 * v.gauge_m - v.cog_y_m - 2.0);
+  EXPECT_EQ(depth_at(out_there[0], out_there[1]), 0.0);
 }

@@ -112,13 +112,15 @@ void SoftSoilContact::prepare_soil(const TrackKinematics& k, double* prep) const
   double* run_memory = prep + 1;  // [row][run]
   double* bull = run_memory + ny_ * runs_.size();  // [run][side][S, Sx], side 0: right row (iy 0), 1: left row
   double* rut = bull + 4 * runs_.size();
+  double* rut_p = rut + nx_ * ny_;
+  double* col_sat = rut_p + nx_ * ny_;
   const double dx = shear_.cell_length_m(), vr = params_.resistance_speed_mps, w = k.yaw_rate_radps;
   prep[0] = 1.0;
   for (std::size_t r = 0; r < runs_.size(); ++r) {
     double S[2] = {0.0, 0.0}, Sx[2] = {0.0, 0.0};
     for (std::size_t ix = runs_[r].begin; ix < runs_[r].end; ++ix) {
       const double x = shear_.cell_x_m(ix);
-      const double s = sat(k.vy_mps + w * x, vr);
+      const double s = col_sat[ix] = sat(k.vy_mps + w * x, vr);
       const int side = s > 0.0 ? 1 : 0;  // the left face pushes when the column slides left
       S[side] += dx * s;
       Sx[side] += x * dx * s;
@@ -132,17 +134,22 @@ void SoftSoilContact::prepare_soil(const TrackKinematics& k, double* prep) const
   const bool any = ruts && !ruts->empty();
   const double cs = std::cos(k.heading_rad), sn = std::sin(k.heading_rad);
   const std::size_t nr = runs_.size();
+  const double x0 = shear_.cell_x_m(0);
   for (std::size_t iy = 0; iy < ny_; ++iy) {
     double* row = rut + iy * nx_;
-    std::fill(row, row + nx_, 0.0);
+    double* row_p = rut_p + iy * nx_;
     std::fill(run_memory + iy * nr, run_memory + (iy + 1) * nr, 0.0);
-    if (!any) continue;
     const double y = shear_.cell_y_m(iy);
-    const double X0 = k.ground_x_m - sn * y, Y0 = k.ground_y_m + cs * y;
+    // the row's cells on the ground: evenly spaced along the track's heading
+    if (!any || !ruts->rut_depths_along(k.ground_x_m + cs * x0 - sn * y, k.ground_y_m + sn * x0 + cs * y, cs * dx,
+                                        sn * dx, nx_, row)) {
+      std::fill(row, row + nx_, 0.0);
+      std::fill(row_p, row_p + nx_, 0.0);
+      continue;
+    }
     for (std::size_t r = 0; r < nr; ++r)
       for (std::size_t ix = runs_[r].begin; ix < runs_[r].end; ++ix) {
-        const double x = shear_.cell_x_m(ix);
-        row[ix] = ruts->rut_depth(X0 + cs * x, Y0 + sn * x);
+        row_p[ix] = law_.virgin(row[ix]);
         if (row[ix] > 0.0) run_memory[iy * nr + r] = 1.0;
       }
   }
@@ -170,6 +177,8 @@ SoftSoilContact::SoilState SoftSoilContact::soil_from(const TrackKinematics& k, 
   const double* run_memory = prep + 1;
   const double* bull = run_memory + ny_ * nr;
   const double* rut = bull + 4 * nr;
+  const double* rut_p = rut + nx_ * ny_;
+  const double* col_sat = rut_p + nx_ * ny_;
   std::array<double, kMaxRoadWheels> pw, zw;  // NOLINT: written for q < nw before any read
   const double layer = params_.layer_depth_m > 0.0 ? params_.layer_depth_m : std::numeric_limits<double>::infinity();
   for (std::size_t q = 0; q < nw; ++q) {
@@ -186,11 +195,12 @@ SoftSoilContact::SoilState SoftSoilContact::soil_from(const TrackKinematics& k, 
     const bool forward = v_row >= 0.0;      // the ground enters the patch at the front
     const bool left_face = iy == ny_ - 1, right_face = iy == 0;
     double z_run = 0.0, e_run = 0.0, p_run = 0.0, dE = 0.0;
-    // One cell (or run of cells at one pressure) with the terrain memory zm under it: its sinkage.
-    auto press = [&](int wq, double zm) {
+    // One cell (or run of cells at one pressure) with the terrain memory zm under it (at the virgin
+    // pressure pm): its sinkage.
+    auto press = [&](int wq, double zm, double pm) {
       if (zm > z_run) {
         z_run = zm;
-        p_run = law_.virgin(zm);
+        p_run = pm;
         e_run = zm * p_run * inv_n1;
       }
       const double p = wq >= 0 ? pw[static_cast<std::size_t>(wq)] : 0.0;
@@ -216,7 +226,7 @@ SoftSoilContact::SoilState SoftSoilContact::soil_from(const TrackKinematics& k, 
       const std::size_t r = forward ? nr - 1 - q : q;
       const Run& run = runs_[r];
       if (!zout && !(run_memory[iy * nr + r] > 0.0)) {  // virgin ground under the whole run
-        const double z = press(run.wheel, 0.0);
+        const double z = press(run.wheel, 0.0, 0.0);
         const double cols = static_cast<double>(run.end - run.begin);
         z_sum += z * cols;
         z_max = std::max(z_max, z);
@@ -234,7 +244,7 @@ SoftSoilContact::SoilState SoftSoilContact::soil_from(const TrackKinematics& k, 
       }
       for (std::size_t c = 0; c < run.end - run.begin; ++c) {
         const std::size_t ix = forward ? run.end - 1 - c : run.begin + c;
-        const double z = press(run.wheel, rut[iy * nx_ + ix]);
+        const double z = press(run.wheel, rut[iy * nx_ + ix], rut_p[iy * nx_ + ix]);
         if (zout) zout[iy * nx_ + ix] = z;
         z_sum += z;
         z_max = std::max(z_max, z);
@@ -242,7 +252,7 @@ SoftSoilContact::SoilState SoftSoilContact::soil_from(const TrackKinematics& k, 
         if (ix == 0) z_rear += z;
         if (params_.bulldozing && z > 0.0 && (left_face || right_face)) {
           const double x = shear_.cell_x_m(ix);
-          const double s = sat(k.vy_mps + w * x, vr);
+          const double s = col_sat[ix];
           if ((s > 0.0 && left_face) || (s < 0.0 && right_face)) {
             const double f = -q_b(z) * dx * s;
             bull_y += f;
@@ -362,6 +372,26 @@ void SoftSoilContact::press_ground(const TrackKinematics& k, const Ground& g, do
     const double a = 0.5 * (strip + dx);
     ruts.press(k.ground_x_m + cs * x_mid - sn * y, k.ground_y_m + sn * x_mid + cs * y, cs, sn, a, 0.5 * dy, z_row,
                p_top);
+  }
+  // Ground the track slides off sideways (a turn: the patch sweeps an annulus, and most of it leaves
+  // through the side edges, not the rear): per column, the strip |v_lat| dt wide beyond the edge the
+  // ground moves towards, at the column's deepest sinkage. Consecutive strips tile the ground the edge
+  // passed, so no strip smaller than the grid is rounded up to a node; each reaches 1e-6 h further on
+  // both sides, so that a node on the line between two strips is in one of them despite rounding.
+  const double eps = 1e-6 * h;
+  const double y_lo = shear_.cell_y_m(0), y_hi = shear_.cell_y_m(ny - 1);
+  const double y_min = std::min(y_lo, y_hi) - 0.5 * dy, y_max = std::max(y_lo, y_hi) + 0.5 * dy;
+  for (std::size_t ix = 0; ix < nx; ++ix) {
+    const double x = shear_.cell_x_m(ix);
+    const double w = std::abs(k.vy_mps + k.yaw_rate_radps * x) * std::max(dt_s, 0.0);
+    if (!(w > 0.0)) continue;
+    double z_col = 0.0;
+    for (std::size_t iy = 0; iy < ny; ++iy) z_col = std::max(z_col, z[iy * nx + ix]);
+    if (!(z_col > 0.0)) continue;
+    // the track moving left (+y) over the ground leaves it behind its right edge
+    const double y = k.vy_mps + k.yaw_rate_radps * x > 0.0 ? y_min - 0.5 * w : y_max + 0.5 * w;
+    ruts.press(k.ground_x_m + cs * x - sn * y, k.ground_y_m + sn * x + cs * y, cs, sn, 0.5 * dx + eps, 0.5 * w + eps, z_col,
+               p_top, false);
   }
 }
 

@@ -280,4 +280,23 @@ void OutputCsv::add_row(double t, std::span<const double> y) {
   memo_valid_ = memo_fits;
 }
 
+std::string table_csv(const VariableList& columns, std::span<const double> rows) {
+  std::string out;
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    if (k) out += ',';
+    out += columns[k].name;
+  }
+  out += '\n';
+  if (columns.empty()) return out;
+  out.reserve(out.size() + rows.size() * 12);
+  char tmp[40];
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::size_t k = i % columns.size();
+    if (k) out += ',';
+    out.append(tmp, format_number7(rows[i], tmp));
+    if (k + 1 == columns.size()) out += '\n';
+  }
+  return out;
+}
+
 }  // namespace trackdyn::io

@@ -961,6 +961,7 @@ SimulationResult simulate(const Model& model, const SimulationOptions& options, 
   r.events = sim.events();
   r.stats = sim.stats();
   r.verdict = sim.verdict();
+  if (snapshots.at_end) snapshots.at_end(sim.data());
   return r;
 }
 

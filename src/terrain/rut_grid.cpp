@@ -48,15 +48,17 @@ const RutGrid::Node* RutGrid::find(double X, double Y) const {
   return find_node(i, j);
 }
 
-double RutGrid::rut_depth(double X, double Y) const {
-  if (tiles_.empty()) return 0.0;
-  const double u = X * inv_h_, v = Y * inv_h_;
-  const double fu = std::floor(u), fv = std::floor(v);
-  if (!(std::abs(fu) < kMaxIndex) || !(std::abs(fv) < kMaxIndex)) return 0.0;
+// Rut depth at grid coordinates (u, v) = (X, Y) / h, |u|, |v| < kMaxIndex: bilinear between the four
+// nodes around it.
+inline double RutGrid::depth_uv(double u, double v) const {
+  // floor() by truncation (|u| < 1e10 fits an int64; std::floor is a library call without SSE4.1)
+  double fu = static_cast<double>(static_cast<std::int64_t>(u)), fv = static_cast<double>(static_cast<std::int64_t>(v));
+  if (fu > u) fu -= 1.0;
+  if (fv > v) fv -= 1.0;
   const auto i = static_cast<std::int64_t>(fu), j = static_cast<std::int64_t>(fv);
   const double a = u - fu, b = v - fv;
   const std::int64_t li = i & (kTile - 1), lj = j & (kTile - 1);
-  if (li < kTile - 1 && lj < kTile - 1) {  // all four nodes in one tile: one tile look-up
+  if (li < kTile - 1 && lj < kTile - 1) {  // all four nodes in one tile: at most one tile look-up
     const std::int64_t k = key(i >> 5, j >> 5);
     if (k != cache_key_) {
       const auto it = tiles_.find(k);
@@ -74,6 +76,28 @@ double RutGrid::rut_depth(double X, double Y) const {
     return n ? static_cast<double>(n->rut_m) : 0.0;
   };
   return (1.0 - a) * ((1.0 - b) * z(i, j) + b * z(i, j + 1)) + a * ((1.0 - b) * z(i + 1, j) + b * z(i + 1, j + 1));
+}
+
+double RutGrid::rut_depth(double X, double Y) const {
+  if (tiles_.empty()) return 0.0;
+  const double u = X * inv_h_, v = Y * inv_h_;
+  if (!(std::abs(u) < kMaxIndex - 1.0) || !(std::abs(v) < kMaxIndex - 1.0)) return 0.0;
+  return depth_uv(u, v);
+}
+
+bool RutGrid::rut_depths_along(double X0, double Y0, double dX, double dY, std::size_t n, double* out) const {
+  if (tiles_.empty() || n == 0) return false;
+  const double u0 = X0 * inv_h_, v0 = Y0 * inv_h_, du = dX * inv_h_, dv = dY * inv_h_;
+  const double last_u = u0 + static_cast<double>(n) * du, last_v = v0 + static_cast<double>(n) * dv;
+  const double lim = kMaxIndex - 1.0;  // beyond it (or not finite) no memory is read, as in rut_depth()
+  const bool in_range = std::abs(u0) < lim && std::abs(v0) < lim && std::abs(last_u) < lim && std::abs(last_v) < lim;
+  bool any = false;
+  for (std::size_t p = 0; p < n; ++p) {
+    const double t = static_cast<double>(p);
+    out[p] = in_range ? depth_uv(u0 + t * du, v0 + t * dv) : rut_depth(X0 + t * dX, Y0 + t * dY);
+    any = any || out[p] > 0.0;
+  }
+  return any;
 }
 
 const RutGrid::Node* RutGrid::find_node(std::int64_t i, std::int64_t j) const {
@@ -114,7 +138,8 @@ void RutGrid::press_node(double X, double Y, double rut_m, double pressure_Pa) {
   n->pressure_Pa = std::max(n->pressure_Pa, static_cast<float>(pressure_Pa));
 }
 
-void RutGrid::press(double X, double Y, double cx, double cy, double a, double b, double rut_m, double pressure_Pa) {
+void RutGrid::press(double X, double Y, double cx, double cy, double a, double b, double rut_m, double pressure_Pa,
+                    bool nearest_if_none) {
   if (!(rut_m > 0.0) && !(pressure_Pa > 0.0)) return;
   // Bounding box of the rectangle in node indices; test every node of the box against the rectangle.
   const double ex = std::abs(cx) * a + std::abs(cy) * b, ey = std::abs(cy) * a + std::abs(cx) * b;
@@ -132,7 +157,7 @@ void RutGrid::press(double X, double Y, double cx, double cy, double a, double b
       n->pressure_Pa = std::max(n->pressure_Pa, static_cast<float>(pressure_Pa));
       any = true;
     }
-  if (!any) press_node(X, Y, rut_m, pressure_Pa);  // a rectangle smaller than the grid: its nearest node
+  if (!any && nearest_if_none) press_node(X, Y, rut_m, pressure_Pa);  // a rectangle smaller than the grid: its nearest node
 }
 
 std::vector<RutGrid::Sample> RutGrid::samples() const {

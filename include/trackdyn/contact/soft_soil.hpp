@@ -127,8 +127,9 @@ class SoftSoilContact final : public ContactModel {
  private:
   // The load-independent part of the soil terms at kinematics k (prep_size() values): per row and wheel
   // run whether ground pressed before lies under it, per wheel run the bulldozing weights of the outer
-  // rows sum dx sat(v_lat) (and their moments), the terrain memory under every cell.
-  std::size_t prep_size() const { return 1 + ny_ * runs_.size() + 4 * runs_.size() + nx_ * ny_; }
+  // rows sum dx sat(v_lat) (and their moments), the terrain memory under every cell and the virgin
+  // pressure at that depth, per column sat(v_lat).
+  std::size_t prep_size() const { return 1 + ny_ * runs_.size() + 4 * runs_.size() + 2 * nx_ * ny_ + nx_; }
   void prepare_soil(const TrackKinematics& k, double* prep) const;
   // The soil terms for wheel loads N from a prepared part; z (optional) gets every cell's sinkage.
   SoilState soil_from(const TrackKinematics& k, const double* N, const double* prep, double* z) const;

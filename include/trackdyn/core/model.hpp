@@ -55,6 +55,17 @@ struct TimeScale {
   std::string origin;
 };
 
+// A table of model memory that a run leaves behind (e.g. the rut map of a soft-soil run: every pressed
+// node of the terrain memory), declared by the model like its outputs: the columns are the one list the
+// CSV header, the Python arrays and the docs' column dictionary are made from.
+struct MemoryMapInfo {
+  std::string name;  // file stem, e.g. "rut_map"
+  std::string doc;   // one line: what a row is
+  VariableList columns;
+  std::size_t max_rows = 0;  // no run gives more rows (its memory budget): bounds output sizes up front
+  std::string budget;        // the parameter that sets max_rows, for messages ("... = 4096 tiles of ...")
+};
+
 // Mutable per-run data besides the integrated state. Models derive their own (memory, scratch).
 class ModelData {
  public:
@@ -117,6 +128,10 @@ class Model {
   // The time scales the model knows from its parameters (any order; empty: none known). The integrator
   // layer checks a fixed step against the fastest and names it when a run is too stiff or too costly.
   virtual std::vector<TimeScale> time_scales() const { return {}; }
+  // The memory maps the model declares (empty: none), and the rows of map k held in `data` (row by row,
+  // memory_maps()[k].columns.size() values each, at most max_rows rows). Default: none.
+  virtual std::vector<MemoryMapInfo> memory_maps() const { return {}; }
+  virtual std::vector<double> memory_map(std::size_t /*k*/, const ModelData& /*data*/) const { return {}; }
 
  protected:
   Model() = default;

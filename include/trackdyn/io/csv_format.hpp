@@ -32,6 +32,10 @@ char* format_number7(double v, char* out);
 // shortest std::to_chars.
 char* format_fixed6(double v, char* out);
 
+// A table of numbers as CSV text: the header of the columns' names, then one line per
+// columns.size() values of `rows` (format_number7). A model's memory maps are written with it.
+std::string table_csv(const VariableList& columns, std::span<const double> rows);
+
 // A CSV table of a model's declared outputs: the header "t_s,<output names>" and one row per output
 // instant: the time (format_fixed6), then each output (format_number7; outputs with unit "mode" are
 // written as the model's mode name). Rows accumulate in memory; a stream takes text() and clear()s

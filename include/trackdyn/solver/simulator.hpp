@@ -183,9 +183,11 @@ TimeScale fastest_time_scale(const Model& model);
 // cell maps): `observer` gets the state at each of `times_s` (increasing, within [0, duration_s]; its
 // Sample has no outputs). The adaptive methods interpolate there without changing their steps;
 // fixed_rk4 ends a step there.
+// `at_end` (if set) sees the model's data where the run ended (its memory: Model::memory_map).
 struct Snapshots {
   std::vector<double> times_s;
   SampleObserver observer;
+  std::function<void(const ModelData&)> at_end;
 };
 
 // Runs `model` from its initial state to duration_s. Samples at t = 0, k * interval, events and the end.

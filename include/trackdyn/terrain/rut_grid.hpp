@@ -31,6 +31,9 @@ class RutGrid {
   // Rut depth (deepest sinkage so far, m, >= 0) at (X, Y), interpolated bilinearly between the four
   // nodes around it (continuous in X, Y, so a moving track sees no jumps); 0 on ground no track pressed.
   double rut_depth(double X, double Y) const;
+  // rut_depth() at the n points (X0 + i dX, Y0 + i dY), i = 0 .. n-1, into out[i]; false (out not
+  // written) when no point lies on ground a track pressed.
+  bool rut_depths_along(double X0, double Y0, double dX, double dY, std::size_t n, double* out) const;
   // Largest pressure (Pa) at the node nearest (X, Y).
   double max_pressure(double X, double Y) const {
     const Node* n = find(X, Y);
@@ -38,8 +41,10 @@ class RutGrid {
   }
   bool empty() const { return tiles_.empty(); }
   // Raises the rut depth and the largest pressure of every node inside the rectangle centred at
-  // (X, Y) with half-lengths (a along the direction (cx, cy), b across it) to the given values.
-  void press(double X, double Y, double cx, double cy, double a, double b, double rut_m, double pressure_Pa);
+  // (X, Y) with half-lengths (a along the direction (cx, cy), b across it) to the given values; a
+  // rectangle that holds no node raises its nearest node, unless `nearest_if_none` is false.
+  void press(double X, double Y, double cx, double cy, double a, double b, double rut_m, double pressure_Pa,
+             bool nearest_if_none = true);
   // Raises the node nearest (X, Y).
   void press_node(double X, double Y, double rut_m, double pressure_Pa);
 
@@ -63,6 +68,7 @@ class RutGrid {
     return static_cast<std::int64_t>((static_cast<std::uint64_t>(i) << 32) ^ (static_cast<std::uint64_t>(j) & 0xffffffffu));
   }
   bool index(double X, double Y, std::int64_t& i, std::int64_t& j) const;
+  double depth_uv(double u, double v) const;
   const Node* find(double X, double Y) const;
   const Node* find_node(std::int64_t i, std::int64_t j) const;
   Node* node(std::int64_t i, std::int64_t j);  // allocates the tile

@@ -50,6 +50,16 @@ class Run:
         # --set overrides (the CLI's provenance; a Python result's "overrides")
         self.overrides = list(info.get("overrides") or (info.get("provenance") or {}).get("overrides") or [])
         self.columns = info.get("columns") or [{"name": n, "unit": units.get(n, "")} for n in series]
+        # the model's memory maps ({name: {column: array}}, e.g. the rut map of a soft-soil run)
+        maps = info.get("memory_maps") or {}
+        self.memory_maps = {}
+        for name, m in maps.items():
+            if isinstance(m, dict) and "file" in m:  # an output folder's summary.json: read the CSV
+                path = os.path.join(out_dir or "", m["file"])
+                if out_dir and os.path.exists(path):
+                    self.memory_maps[name] = read_table(path)
+            elif isinstance(m, dict):
+                self.memory_maps[name] = m
 
     @classmethod
     def load(cls, what, out_dir=None):
@@ -64,7 +74,9 @@ class Run:
             info = json.load(f)
         series = read_table(os.path.join(folder, "timeseries.csv"))
         units = {c["name"]: c.get("unit", "") for c in info.get("columns", [])}
-        return cls(series, units, info, out_dir or folder)
+        run = cls(series, units, info, folder)
+        run.out_dir = out_dir or folder
+        return run
 
     @property
     def name(self):

@@ -121,7 +121,52 @@ def plot_one(run, out_dir):
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)  # not over the event labels
     ax.set_title(f"{title}\nbelt and vehicle speeds", fontsize=10)
     paths.append(save(fig, out_dir, "drive.png"))
+    ruts = run.memory_maps.get("rut_map")
+    if ruts is not None and len(ruts.get("X_m", [])) > 0:
+        paths.append(_rut_map(run, ruts, title, out_dir))
     return paths
+
+
+def _rut_map(run, ruts, title, out_dir):
+    """rut_map.png: the rut depth the run left on the ground (the terrain memory at its end), with the CoG
+    path and the two tracks' centre lines."""
+    X, Y, z = (np.asarray(ruts[k], dtype=float) for k in ("X_m", "Y_m", "rut_depth_m"))
+    xs = np.unique(X)
+    steps = np.diff(xs)
+    h = float(np.min(steps[steps > 1e-9])) if np.any(steps > 1e-9) else 0.05
+    # a raster of at most about 1000 x 1000 pixels (the deepest rut per pixel): bounded however long the run
+    span = max(X.max() - X.min(), Y.max() - Y.min(), h)
+    cell = max(h, span / 1000.0)
+    x0, y0 = X.min() - cell / 2, Y.min() - cell / 2
+    nx = int((X.max() - x0) / cell) + 1
+    ny = int((Y.max() - y0) / cell) + 1
+    grid = np.full((ny, nx), np.nan)
+    ix = np.clip(((X - x0) / cell).astype(int), 0, nx - 1)
+    iy = np.clip(((Y - y0) / cell).astype(int), 0, ny - 1)
+    flat = np.full(nx * ny, -np.inf)
+    np.maximum.at(flat, iy * nx + ix, z)
+    grid = np.where(np.isfinite(flat), flat, np.nan).reshape(ny, nx)
+    fig, ax = figure(figsize=(7.5, 7))
+    im = ax.imshow(1e3 * grid, origin="lower", extent=(x0, x0 + nx * cell, y0, y0 + ny * cell), cmap="viridis",
+                   interpolation="nearest")
+    fig.colorbar(im, ax=ax, shrink=0.8, label="rut depth [mm]")
+    d = run.series
+    ax.plot(d["x_m"], d["y_m"], "w", lw=1.0, label="CoG path")
+    track = run.vehicle.get("track", {})
+    if track and "heading_rad" in d:
+        gauge, cog_x = track["gauge_m"], run.vehicle.get("cog", {}).get("x_m", 0.0)
+        c, s = np.cos(d["heading_rad"]), np.sin(d["heading_rad"])
+        for side, style in ((+1, "--"), (-1, ":")):
+            py = side * gauge / 2
+            ax.plot(d["x_m"] - c * cog_x - s * py, d["y_m"] - s * cog_x + c * py, "w", ls=style, lw=0.8,
+                    label=("left" if side > 0 else "right") + " track centre line")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("X [m]")
+    ax.set_ylabel("Y [m]")
+    ax.set_title(f"{title}\nrut depth left on the ground (deepest {1e3 * np.nanmax(z):.3g} mm; grid {100 * h:.3g} cm)",
+                 fontsize=9)
+    ax.legend(fontsize=8, loc="best", facecolor="0.6")
+    return save(fig, out_dir, "rut_map.png")
 
 
 def compare(runs, out_dir):

@@ -27,6 +27,7 @@ struct LastForces {
   int mode = 0;
   std::vector<double> x, inputs;
   driveline::SidePair forces{};
+  contact::TrackLoad loads[2]{};  // the tracks' loads there (after_step presses the ground with them)
 
   static bool same(std::span<const double> a, const std::vector<double>& b) {
     return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
@@ -35,12 +36,14 @@ struct LastForces {
     return valid && std::memcmp(&t, &t_now, sizeof t) == 0 && mode == mode_now && same(x_now, x) && same(in, inputs);
   }
   void store(double t_now, std::span<const double> x_now, int mode_now, std::span<const double> in,
-             driveline::SidePair f) {
+             driveline::SidePair f, const HullEvaluation& e) {
     t = t_now;
     mode = mode_now;
     x.assign(x_now.begin(), x_now.end());
     inputs.assign(in.begin(), in.end());
     forces = f;
+    loads[0] = {e.load_left_N, e.load_centre_x_m, e.left.longitudinal_N};
+    loads[1] = {e.load_right_N, e.load_centre_right_x_m, e.right.longitudinal_N};
     valid = true;
   }
 };
@@ -235,7 +238,7 @@ void PlanarModel::derivatives(double t, std::span<const double> x, int mode, sim
                               std::span<double> dy) const {
   const HullEvaluation e = evaluate(t, x, mode, data.inputs, dy, nullptr, nullptr, ruts_of(data));
   auto& d = static_cast<PlanarData&>(data);
-  d.last.store(t, x, mode, data.inputs, drive_forces(e));
+  d.last.store(t, x, mode, data.inputs, drive_forces(e), e);
   if (e.track_unloaded || e.load_centre_outside || !e.load_transfer_converged) d.lift_hint = true;
   const double c = std::cos(x[2]), s = std::sin(x[2]);
   dy[0] = x[3] * c - x[4] * s;
@@ -440,16 +443,22 @@ void PlanarModel::after_step(double t, std::span<const double> x, int mode, sim:
   const double dt = std::isfinite(d.last_step_t) ? std::max(t - d.last_step_t, 0.0) : 0.0;
   d.last_step_t = t;
   const HullState h = hull_state(x);
-  const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr, d.ruts.get());
+  // The loads at the accepted state: the step's last derivative evaluation was there (on the memory the
+  // step saw), else evaluated now.
+  if (!d.last.matches(t, x, mode, data.inputs)) {
+    const HullEvaluation e = evaluate(t, x, mode, data.inputs, d.dx, nullptr, nullptr, d.ruts.get());
+    d.last.store(t, x, mode, data.inputs, drive_forces(e), e);
+  }
   auto k = track_kinematics(m_, h, drive_->belt_speeds(t, driveline::StateRef(drive_state(x), mode, data.inputs)));
   k[0].ruts = k[1].ruts = d.ruts.get();
   const contact::ContactModel::TrackStep tracks[2] = {
-      {k[0], {e.load_left_N, e.load_centre_x_m, e.left.longitudinal_N}, x.subspan(contact_left_.offset, contact_left_.size)},
-      {k[1], {e.load_right_N, e.load_centre_right_x_m, e.right.longitudinal_N},
-       x.subspan(contact_right_.offset, contact_right_.size)}};
-  // The verdicts (the sinkage on the memory the step saw), then the ground both tracks left.
+      {k[0], d.last.loads[0], x.subspan(contact_left_.offset, contact_left_.size)},
+      {k[1], d.last.loads[1], x.subspan(contact_right_.offset, contact_right_.size)}};
+  // The verdicts (the sinkage on the memory the step saw), then the ground both tracks left; the memo
+  // of the forces is then stale (they were found on the memory before).
   std::string why[2];
   m_.contact->after_step(tracks, dt, *d.ruts, why);
+  d.last.valid = false;
   for (int s = 0; s < 2 && d.immobilised.empty(); ++s)
     if (!why[s].empty()) d.immobilised = fmt::format("{} track at t = {:.3f} s: {}", s == 0 ? "left" : "right", t, why[s]);
 }
@@ -529,6 +538,30 @@ PlanarSnapshot PlanarModel::snapshot(double t, std::span<const double> x, int mo
   s.drive = drive_->outputs(t, driveline::StateRef(drive_state(x), mode, inputs), drive_forces(s.eval));
   s.side_slip_rad = side_slip_rad(s.hull.u_mps, s.hull.v_mps);
   return s;
+}
+
+std::vector<sim::MemoryMapInfo> PlanarModel::memory_maps() const {
+  if (!m_.contact->uses_terrain_memory()) return {};
+  const std::size_t nodes = static_cast<std::size_t>(soft::RutGrid::kTile) * soft::RutGrid::kTile;
+  return {{"rut_map",
+           "the terrain memory where the run ended: one row per grid node a track pressed",
+           {{"X_m", "m", "node X in ground axes"},
+            {"Y_m", "m", "node Y in ground axes"},
+            {"rut_depth_m", "m", "rut depth: the deepest sinkage reached at the node (the ground below its first level)"},
+            {"max_pressure_Pa", "Pa", "the largest normal pressure the soil carried at the node"}},
+           m_.contact->terrain_grid_max_tiles() * nodes,
+           fmt::format("contact.{}.max_grid_tiles = {} tiles of {} nodes", m_.contact->name(),
+                       m_.contact->terrain_grid_max_tiles(), nodes)}};
+}
+
+std::vector<double> PlanarModel::memory_map(std::size_t k, const sim::ModelData& data) const {
+  const soft::RutGrid* ruts = ruts_of(data);
+  if (k != 0 || !ruts) return {};
+  std::vector<double> rows;
+  const auto samples = ruts->samples();
+  rows.reserve(4 * samples.size());
+  for (const auto& n : samples) rows.insert(rows.end(), {n.X_m, n.Y_m, n.rut_m, n.pressure_Pa});
+  return rows;
 }
 
 std::vector<sim::TimeScale> PlanarModel::time_scales() const {

@@ -81,6 +81,10 @@ class PlanarModel final : public sim::Model {
   // track load), the contact's own states at the run's largest belt speed, the suspension's modes;
   // each names its parameters (docs/transient.md, "Time scales").
   std::vector<sim::TimeScale> time_scales() const override;
+  // With a contact model on terrain memory (soft_soil): "rut_map", every node of the ground the tracks
+  // pressed (X, Y, rut depth, largest pressure), ordered by X then Y.
+  std::vector<sim::MemoryMapInfo> memory_maps() const override;
+  std::vector<double> memory_map(std::size_t k, const sim::ModelData& data) const override;
 
   // Parts and layout.
   const PlanarVehicle& vehicle() const { return m_; }
