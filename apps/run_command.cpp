@@ -478,8 +478,21 @@ int run_scenarios(const RunOptions& o) {
 
 // The column dictionary of a scenario's model (the declared outputs), as a Markdown table; with
 // `cell_maps`, that of its cells_t<T>.csv (run --cell-maps).
-int print_columns(const std::string& scenario, const std::vector<std::string>& sets, bool cell_maps = false) {
+int print_columns(const std::string& scenario, const std::vector<std::string>& sets, bool cell_maps = false,
+                  bool memory_maps = false) {
   const auto prep = analysis::prepare_scenario(scenario, sets);
+  if (memory_maps) {
+    const auto maps = prep.model->memory_maps();
+    if (maps.empty())
+      throw UsageError(fmt::format("{}: the {} model keeps no memory maps here (the rut map needs contact.model: "
+                                   "soft_soil)",
+                                   scenario, prep.model->name()));
+    for (const auto& m : maps) {
+      fmt::print("{}.csv: {}\n\n| column | unit | meaning |\n|---|---|---|\n", m.name, m.doc);
+      for (const auto& v : m.columns) fmt::print("| `{}` | {} | {} |\n", v.name, v.unit, v.doc);
+    }
+    return kOk;
+  }
   if (cell_maps) {
     CellMaps::plan("0", prep, true);  // the same checks as run --cell-maps
     fmt::print("| column | unit | meaning |\n|---|---|---|\n");
@@ -497,21 +510,25 @@ void add_run_commands(CLI::App& app, int& exit_code) {
     struct ColumnsOptions {
       std::string scenario;
       std::vector<std::string> sets;
-      bool cell_maps = false;
+      bool cell_maps = false, memory_maps = false;
     };
     auto co = std::make_shared<ColumnsOptions>();
     auto* c = app.add_subcommand("columns", "print the output columns (name, unit, meaning) a scenario's run writes");
     c->add_option("scenario", co->scenario, "scenario YAML file")->required();
     c->add_option("--set", co->sets, "override a scenario parameter");
     c->add_flag("--cell-maps", co->cell_maps, "the columns of the cell maps (run --cell-maps) instead");
-    c->callback([co, &exit_code] { exit_code = print_columns(co->scenario, co->sets, co->cell_maps); });
+    c->add_flag("--memory-maps", co->memory_maps,
+                "the columns of the model's memory maps (rut_map.csv of a soft-soil run) instead");
+    c->callback([co, &exit_code] { exit_code = print_columns(co->scenario, co->sets, co->cell_maps, co->memory_maps); });
   }
   auto o = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand("run", "run transient scenarios (track module + planar hull + drive)");
   cmd->add_option("scenario", o->scenarios, "scenario YAML file(s); several: one sub-folder each plus comparison plots")
       ->required();
   cmd->add_option("--set", o->sets, "override a scenario parameter, e.g. drive.cletrac.brake_factor=1.4");
-  cmd->add_option("--out", o->out_dir, "write timeseries.csv and summary.json to this folder");
+  cmd->add_option("--out", o->out_dir,
+                  "write timeseries.csv and summary.json to this folder (and the model's memory maps where it keeps "
+                  "any: rut_map.csv of a soft-soil run, the terrain memory where the run ended)");
   cmd->add_flag("--plot", o->plot, "also write PNG plots (needs --out)");
   cmd->add_option("--cell-maps", o->cell_maps,
                   "shear_cells contact: write the shear displacement and stress of every contact cell at these times "
@@ -522,7 +539,8 @@ void add_run_commands(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->add_flag("--quiet,-q", o->quiet, "no report on stdout, no progress");
   cmd->add_option("--max-csv-bytes", o->max_csv_bytes,
-                  "refuse a run whose CSV files (timeseries.csv and the cell maps) would be larger than this many bytes "
+                  "refuse a run whose CSV files (timeseries.csv, the cell maps and the rut map) could be larger than "
+                  "this many bytes "
                   "(estimated before starting; default 2e9)")
       ->check(finite_number(0.0, 1e15, true, "bytes"));
   cmd->callback([o, &exit_code] { exit_code = run_scenarios(*o); });

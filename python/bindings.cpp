@@ -94,6 +94,7 @@ struct RunRecord {
   std::vector<std::size_t> kept;  // indices of the declared outputs returned
   std::vector<double> t;
   std::vector<std::vector<double>> cols;
+  std::vector<std::vector<double>> maps;  // the model's memory maps where the run ended (rows, row by row)
 };
 
 RunRecord run_one(const RunRequest& rq, std::optional<double> output_interval_s,
@@ -136,7 +137,11 @@ RunRecord run_one(const RunRequest& rq, std::optional<double> output_interval_s,
           r.t.push_back(s.t);
           for (std::size_t j = 0; j < r.kept.size(); ++j) r.cols[j].push_back(s.y[r.kept[j]]);
         },
-        {}, {}, columns ? std::span<const std::size_t>(r.kept) : std::span<const std::size_t>());
+        {}, sim::Snapshots{{}, {}, [&](const sim::ModelData& d) {
+                             const std::size_t n = model.memory_maps().size();
+                             for (std::size_t k = 0; k < n; ++k) r.maps.push_back(model.memory_map(k, d));
+                           }},
+        columns ? std::span<const std::size_t>(r.kept) : std::span<const std::size_t>());
     r.res = std::move(out.result);
     r.summary = std::move(out.summary);
   } catch (const ConfigError& e) {
@@ -164,6 +169,7 @@ py::dict record_to_py(RunRecord& r) {
     out["status"] = "impossible";
     out["message"] = r.prep.impossible;
     out["series"] = py::dict();
+    out["memory_maps"] = py::dict();
     out["units"] = py::dict();
     out["columns"] = py::list();
     out["events"] = py::list();
@@ -203,6 +209,22 @@ py::dict record_to_py(RunRecord& r) {
   py::dict summary;
   for (const auto& sv : r.summary) summary[py::str(sv.name)] = sv.value ? py::object(py::float_(*sv.value)) : py::none();
   out["summary"] = summary;
+  // memory maps: {name: {column: array}} (the rut map of a soft-soil run; docs/columns.md)
+  py::dict maps;
+  const auto infos = model.memory_maps();
+  for (std::size_t k = 0; k < infos.size() && k < r.maps.size(); ++k) {
+    const auto& cols = infos[k].columns;
+    const std::size_t rows = cols.empty() ? 0 : r.maps[k].size() / cols.size();
+    py::dict table;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      std::vector<double> v(rows);
+      for (std::size_t i = 0; i < rows; ++i) v[i] = r.maps[k][i * cols.size() + c];
+      table[py::str(cols[c].name)] = array_of(v);
+    }
+    maps[py::str(infos[k].name)] = table;
+    std::vector<double>().swap(r.maps[k]);
+  }
+  out["memory_maps"] = maps;
   out["final_state"] = named(model, r.res.final_state);
   out["final_mode"] = std::string(model.mode_name(r.res.final_mode));
   out["solver"] = py::dict(py::arg("steps") = r.res.stats.steps, py::arg("rejected_steps") = r.res.stats.rejected_steps,

@@ -59,4 +59,11 @@ bin="${1:-$here/build/trackdyn}"
   echo "One row per contact cell of both tracks at time T (track axes: origin at the contact centre)."
   echo
   "$bin" columns "$here/examples/scenarios/shear_cells_step_steer_10mps.yaml" --cell-maps
+  echo
+  echo "## memory maps: rut_map.csv of \`trackdyn run --out\` (contact model soft_soil)"
+  echo
+  echo "The terrain memory where the run ended, one row per grid node a track pressed (ground axes),"
+  echo "ordered by X then Y; its largest size is set by \`contact.soft_soil.max_grid_tiles\`."
+  echo
+  "$bin" columns "$here/examples/scenarios/soft_m113_lete_sand_steady_turn.yaml" --memory-maps
 } > "$here/docs/columns.md"

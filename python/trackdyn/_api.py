@@ -108,6 +108,7 @@ def _run_result(r):
     r["series"] = _results.Outputs(r["series"])
     r["units"] = _results.Outputs(r["units"])
     r["summary"] = _results.Table(r["summary"])
+    r["memory_maps"] = _results.Table({k: _results.Outputs(v) for k, v in r.get("memory_maps", {}).items()})
     return r
 
 

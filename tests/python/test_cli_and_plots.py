@@ -1,9 +1,11 @@
 """`python -m trackdyn` (the CLI from the package) and trackdyn.plot on results and output folders."""
+import csv
 import json
 import os
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import trackdyn
@@ -94,3 +96,25 @@ def test_cell_maps_plot_from_a_cli_folder(tmp_path, examples, cli):
                     "--cell-maps", "2", "-q"], check=True)
     paths = trackdyn.plot.cells(out)
     assert [os.path.basename(p) for p in paths] == ["cells_t2.png"] and os.path.getsize(paths[0]) > 10000
+
+
+def test_rut_map_from_a_result_and_from_a_cli_folder(tmp_path, examples, cli):
+    """A soft-soil run's terrain memory: the result's memory_maps and rut_map.csv hold the same nodes, as
+    deep as the deepest sinkage the tracks reported; both draw rut_map.png."""
+    scen = examples / "scenarios/soft_m113_lete_sand_steady_turn.yaml"
+    r = trackdyn.run(scen, {"duration_s": 3})
+    ruts = r["memory_maps"]["rut_map"]
+    assert set(ruts) == {"X_m", "Y_m", "rut_depth_m", "max_pressure_Pa"}
+    n = len(ruts["X_m"])
+    assert n > 100 and all(len(v) == n for v in ruts.values())
+    deepest = max(np.nanmax(r["series"]["left_sinkage_max_m"]), np.nanmax(r["series"]["right_sinkage_max_m"]))
+    assert abs(ruts["rut_depth_m"].max() - deepest) <= 5e-3 * deepest
+    assert "rut_map.png" in [os.path.basename(p) for p in trackdyn.plot.run(r, tmp_path / "py")]
+    out = tmp_path / "cli"
+    subprocess.run([cli, "run", str(scen), "--set", "duration_s=3", "--out", str(out), "--plot", "-q"], check=True)
+    with open(out / "rut_map.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == n
+    np.testing.assert_allclose([float(x["rut_depth_m"]) for x in rows], ruts["rut_depth_m"], rtol=1e-6, atol=1e-12)
+    assert os.path.getsize(out / "rut_map.png") > 10000
+    assert trackdyn.run(examples / "scenarios/m113_steady_turn.yaml", {"duration_s": 1})["memory_maps"] == {}
