@@ -76,15 +76,20 @@ Distribution distribute(const TrackModuleParams& p, const TrackLoad& load, doubl
   const int n = static_cast<int>(p.wheel_x_m.size());
   const double G = load.normal_load_N;
   Distribution out;
-  std::fill(N, N + n, 0.0);
-  if (!(G > 0.0)) return out;  // no contact (also NaN): no load anywhere
+  // fit_linear() below writes every load; the early returns write theirs here.
+  if (!(G > 0.0)) {  // no contact (also NaN): no load anywhere
+    std::fill(N, N + n, 0.0);
+    return out;
+  }
   const double xc = load.load_centre_x_m;
   if (!(xc >= x[0])) {  // behind the rear wheel (or NaN): all on the rear wheel
+    std::fill(N, N + n, 0.0);
     N[0] = G;
     out.status = LoadStatus::Clamped;
     return out;
   }
   if (xc > x[n - 1]) {
+    std::fill(N, N + n, 0.0);
     N[n - 1] = G;
     out.status = LoadStatus::Clamped;
     return out;
@@ -157,6 +162,19 @@ using UnitFrictionIn = UnitView<const double>;
 constexpr std::size_t unit_friction_size(std::size_t n) { return kHeadSize + 3 * n; }
 static_assert(unit_friction_size(kMaxRoadWheels) <= LoadFreePart::kCapacity, "LoadFreePart too small for the track module");
 
+// The spin pole (set_spin_pole), as three values: the unit part keeps it without a whole TrackForces.
+struct SpinPole {
+  bool at_infinity = true;
+  double x_m = 0.0, y_m = 0.0;  // 0 at infinity
+};
+
+SpinPole spin_pole(const TrackKinematics& k) {
+  // The sliding field (sx - w y, vy + w x) vanishes at x = -vy/w, y = sx/w.
+  const double w = k.yaw_rate_radps;
+  if (std::abs(w) < kPoleYawRate) return {};
+  return {false, -k.vy_mps / w, (k.vx_mps - k.belt_speed_mps) / w};
+}
+
 // Mean wheel position, 1/S (S = sum (x_i - mean)^2) and 1/n: fixed for the parameters.
 struct WheelStats {
   double mean, inv_spread, inv_count;
@@ -176,7 +194,13 @@ WheelStats wheel_stats(const TrackModuleParams& p) {
   return {x0 + s1 / n, 1.0 / (s2 - s1 * s1 / n), 1.0 / n};  // S > 0 for distinct positions
 }
 
-template <FrictionLaw Law>
+// Wheel statistics for a unit part whose moments are not formed (see Moments below).
+constexpr double kNotFormed = std::numeric_limits<double>::quiet_NaN();
+constexpr WheelStats kNoStats{kNotFormed, kNotFormed, kNotFormed};
+
+// Moments = false leaves the moments, the wheel statistics and the regularised count of the head as NaN:
+// for a load that combine() distributes wheel by wheel (it reads only the per-wheel values and the pole).
+template <FrictionLaw Law, bool Moments>
 void unit_friction(const TrackModuleParams& p, const WheelStats& st, const TrackKinematics& k, UnitFriction u) {
   const double* x = p.wheel_x_m.data();
   const int n = static_cast<int>(p.wheel_x_m.size());
@@ -199,18 +223,21 @@ void unit_friction(const TrackModuleParams& p, const WheelStats& st, const Track
     const double inv = 1.0 / d;
     const double ux = -mu_l * (sx * inv), uy = -mu_t * (sy * inv);
     const double r = s_2 < v_reg2 ? 1.0 : 0.0;
-    const double dx = x[i] - mean;
     u.ux[i] = ux;
     u.uy[i] = uy;
     u.reg[i] = r;
-    X0 += ux;
-    X1 += dx * ux;
-    Y0 += uy;
-    Y1 += dx * uy;
-    M0 += x[i] * uy;
-    M1 += x[i] * dx * uy;
-    regularised += r;
+    if constexpr (Moments) {
+      const double dx = x[i] - mean;
+      X0 += ux;
+      X1 += dx * ux;
+      Y0 += uy;
+      Y1 += dx * uy;
+      M0 += x[i] * uy;
+      M1 += x[i] * dx * uy;
+      regularised += r;
+    }
   }
+  if constexpr (!Moments) X0 = X1 = Y0 = Y1 = M0 = M1 = regularised = kNotFormed;
   u.head[kMean] = mean;
   u.head[kInvSpread] = st.inv_spread;
   u.head[kInvCount] = st.inv_count;
@@ -221,16 +248,27 @@ void unit_friction(const TrackModuleParams& p, const WheelStats& st, const Track
   u.head[kM0] = M0;
   u.head[kM1] = M1;
   u.head[kRegularised] = regularised;
-  TrackForces pole;
-  set_spin_pole(k, pole);
-  u.head[kPoleAtInfinity] = pole.spin_pole_at_infinity ? 1.0 : 0.0;
-  u.head[kPoleX] = pole.spin_pole_x_m;
-  u.head[kPoleY] = pole.spin_pole_y_m;
+  const SpinPole pole = spin_pole(k);
+  u.head[kPoleAtInfinity] = pole.at_infinity ? 1.0 : 0.0;
+  u.head[kPoleX] = pole.x_m;
+  u.head[kPoleY] = pole.y_m;
 }
 
+template <bool Moments>
 void unit_friction(const TrackModuleParams& p, const WheelStats& st, const TrackKinematics& k, UnitFriction u) {
-  p.law == FrictionLaw::Smooth ? unit_friction<FrictionLaw::Smooth>(p, st, k, u)
-                               : unit_friction<FrictionLaw::LinearSaturated>(p, st, k, u);
+  p.law == FrictionLaw::Smooth ? unit_friction<FrictionLaw::Smooth, Moments>(p, st, k, u)
+                               : unit_friction<FrictionLaw::LinearSaturated, Moments>(p, st, k, u);
+}
+
+// The part of the linear-profile test that needs the load alone: a load, its centre within the outermost
+// wheels and no wheel-lift term. Only such a load can take the moments (combine() then also asks that both
+// end wheels stay loaded); any other is distributed wheel by wheel.
+bool may_take_moments(const TrackModuleParams& p, const TrackLoad& load) {
+  const double* x = p.wheel_x_m.data();
+  const std::size_t n = p.wheel_x_m.size();
+  const double G = load.normal_load_N, xc = load.load_centre_x_m, F = load.tension_force_N;
+  const double alpha = !(F < 0.0) ? p.front_track_angle_rad : p.rear_track_angle_rad;
+  return G > 0.0 && xc >= x[0] && xc <= x[n - 1] && (alpha == 0.0 || F == 0.0);
 }
 
 // Forces for one load from the unit part. The linear profile on all wheels (load centre inside the
@@ -242,59 +280,63 @@ TrackForces combine(const TrackModuleParams& p, const TrackKinematics& k, const 
   const int n = static_cast<int>(p.wheel_x_m.size());
   const double G = load.normal_load_N, xc = load.load_centre_x_m;
   const double mean = u.head[kMean];
-  TrackForces f;
-  const double F = load.tension_force_N;
-  const double alpha = !(F < 0.0) ? p.front_track_angle_rad : p.rear_track_angle_rad;
   const double inv_n = u.head[kInvCount], inv_s = u.head[kInvSpread];
   const double c = (xc - mean) * inv_s;  // N_i = G (1/n + c (x_i - mean))
   const double a = G * inv_n, b = G * c;
-  const bool linear = G > 0.0 && xc >= x[0] && xc <= x[n - 1] && (alpha == 0.0 || F == 0.0) &&
-                      a + b * (x[0] - mean) > 0.0 && a + b * (x[n - 1] - mean) > 0.0;
+  const bool linear =
+      may_take_moments(p, load) && a + b * (x[0] - mean) > 0.0 && a + b * (x[n - 1] - mean) > 0.0;
   const double sx = k.vx_mps - k.belt_speed_mps;
+  const bool pole_at_infinity = u.head[kPoleAtInfinity] != 0.0;
+  // The results are built whole (designated initialisers), not default-constructed and then assigned:
+  // that keeps the compiler from clearing the whole struct first (a block store, a tenth of a call).
   if (linear) {
-    f.longitudinal_N = a * u.head[kX0] + b * u.head[kX1];
-    f.lateral_N = a * u.head[kY0] + b * u.head[kY1];
-    f.moment_Nm = a * u.head[kM0] + b * u.head[kM1];
-    f.regularised_wheels = static_cast<int>(u.head[kRegularised]);
-    // F = a X0 + b X1 with a = G/n, b = G (x_c - mean)/S: dF/dG = F/G, dF/dx_c = G X1/S.
-    f.has_load_sensitivities = true;
-    f.dFL_dG = u.head[kX0] * inv_n + c * u.head[kX1];
-    f.dFT_dG = u.head[kY0] * inv_n + c * u.head[kY1];
-    f.dFL_dxc_N_per_m = G * inv_s * u.head[kX1];
-    f.dFT_dxc_N_per_m = G * inv_s * u.head[kY1];
-    f.d2FL_dG_dxc_per_m = inv_s * u.head[kX1];
-    f.d2FT_dG_dxc_per_m = inv_s * u.head[kY1];
     if (wheels)
       for (int i = 0; i < n; ++i) {
         const double Ni = a + b * (x[i] - mean);
         wheels[i] = WheelForce{x[i], Ni, Ni * u.ux[i], Ni * u.uy[i], sx, k.vy_mps + k.yaw_rate_radps * x[i]};
       }
-  } else {
-    std::array<double, kMaxRoadWheels> buffer;  // NOLINT: written by distribute() before any read
-    double* N = buffer.data();
-    const Distribution d = distribute(p, load, N);
-    f.load_status = d.status;
-    f.wheel_lift_N = d.lift_N;
-    double fl = 0.0, ft = 0.0, m = 0.0;
-    int regularised = 0;
-    for (int i = 0; i < n; ++i) {
-      const double fx = N[i] * u.ux[i], fy = N[i] * u.uy[i];
-      fl += fx;
-      ft += fy;
-      m += x[i] * fy;
-      regularised += (N[i] > 0.0) & (u.reg[i] != 0.0);
-      if (wheels) wheels[i] = WheelForce{x[i], N[i], fx, fy, sx, k.vy_mps + k.yaw_rate_radps * x[i]};
-    }
-    f.longitudinal_N = fl;
-    f.lateral_N = ft;
-    f.moment_Nm = m;
-    f.regularised_wheels = regularised;
+    const double fl = a * u.head[kX0] + b * u.head[kX1];
+    // F = a X0 + b X1 with a = G/n, b = G (x_c - mean)/S: dF/dG = F/G, dF/dx_c = G X1/S.
+    return TrackForces{.longitudinal_N = fl,
+                       .lateral_N = a * u.head[kY0] + b * u.head[kY1],
+                       .moment_Nm = a * u.head[kM0] + b * u.head[kM1],
+                       .drive_torque_Nm = fl * p.drive_wheel_radius_m,  // eq. 3.17
+                       .spin_pole_at_infinity = pole_at_infinity,
+                       .spin_pole_x_m = u.head[kPoleX],
+                       .spin_pole_y_m = u.head[kPoleY],
+                       .load_status = LoadStatus::Linear,
+                       .regularised_wheels = static_cast<int>(u.head[kRegularised]),
+                       .has_load_sensitivities = true,
+                       .dFL_dG = u.head[kX0] * inv_n + c * u.head[kX1],
+                       .dFT_dG = u.head[kY0] * inv_n + c * u.head[kY1],
+                       .dFL_dxc_N_per_m = G * inv_s * u.head[kX1],
+                       .dFT_dxc_N_per_m = G * inv_s * u.head[kY1],
+                       .d2FL_dG_dxc_per_m = inv_s * u.head[kX1],
+                       .d2FT_dG_dxc_per_m = inv_s * u.head[kY1]};
   }
-  f.drive_torque_Nm = f.longitudinal_N * p.drive_wheel_radius_m;  // eq. 3.17
-  f.spin_pole_at_infinity = u.head[kPoleAtInfinity] != 0.0;
-  f.spin_pole_x_m = u.head[kPoleX];
-  f.spin_pole_y_m = u.head[kPoleY];
-  return f;
+  std::array<double, kMaxRoadWheels> buffer;  // NOLINT: written by distribute() before any read
+  double* N = buffer.data();
+  const Distribution d = distribute(p, load, N);
+  double fl = 0.0, ft = 0.0, m = 0.0;
+  int regularised = 0;
+  for (int i = 0; i < n; ++i) {
+    const double fx = N[i] * u.ux[i], fy = N[i] * u.uy[i];
+    fl += fx;
+    ft += fy;
+    m += x[i] * fy;
+    regularised += (N[i] > 0.0) & (u.reg[i] != 0.0);
+    if (wheels) wheels[i] = WheelForce{x[i], N[i], fx, fy, sx, k.vy_mps + k.yaw_rate_radps * x[i]};
+  }
+  return TrackForces{.longitudinal_N = fl,
+                     .lateral_N = ft,
+                     .moment_Nm = m,
+                     .drive_torque_Nm = fl * p.drive_wheel_radius_m,  // eq. 3.17
+                     .spin_pole_at_infinity = pole_at_infinity,
+                     .spin_pole_x_m = u.head[kPoleX],
+                     .spin_pole_y_m = u.head[kPoleY],
+                     .load_status = d.status,
+                     .regularised_wheels = regularised,
+                     .wheel_lift_N = d.lift_N};
 }
 
 }  // namespace
@@ -317,7 +359,12 @@ TrackForces evaluate(const TrackModuleParams& p, const TrackKinematics& k, const
                      WheelForce* wheels) {
   check_wheel_count(p.wheel_x_m.size());
   std::array<double, unit_friction_size(kMaxRoadWheels)> buffer;  // NOLINT: written by unit_friction()
-  unit_friction(p, wheel_stats(p), k, UnitFriction(buffer.data(), p.wheel_x_m.size()));
+  // One load: the moments and the wheel statistics are formed only if this load can use them.
+  const UnitFriction u(buffer.data(), p.wheel_x_m.size());
+  if (may_take_moments(p, load))
+    unit_friction<true>(p, wheel_stats(p), k, u);
+  else
+    unit_friction<false>(p, kNoStats, k, u);
   return combine(p, k, load, UnitFrictionIn(buffer.data(), p.wheel_x_m.size()), wheels);
 }
 
@@ -334,7 +381,7 @@ void check_part_size(const TrackModuleParams& p, std::size_t size) {
 void prepare(const TrackModuleParams& p, const TrackKinematics& k, std::span<double> part) {
   check_wheel_count(p.wheel_x_m.size());
   check_part_size(p, part.size());
-  unit_friction(p, wheel_stats(p), k, UnitFriction(part.data(), p.wheel_x_m.size()));
+  unit_friction<true>(p, wheel_stats(p), k, UnitFriction(part.data(), p.wheel_x_m.size()));
 }
 
 TrackForces evaluate_prepared(const TrackModuleParams& p, const TrackKinematics& k, const TrackLoad& load,
@@ -344,14 +391,11 @@ TrackForces evaluate_prepared(const TrackModuleParams& p, const TrackKinematics&
 }
 
 void set_spin_pole(const TrackKinematics& k, TrackForces& f) {
-  // The sliding field (sx - w y, vy + w x) vanishes at x = -vy/w, y = sx/w.
-  const double w = k.yaw_rate_radps;
-  if (std::abs(w) < kPoleYawRate) {
-    f.spin_pole_at_infinity = true;
-  } else {
-    f.spin_pole_at_infinity = false;
-    f.spin_pole_x_m = -k.vy_mps / w;
-    f.spin_pole_y_m = (k.vx_mps - k.belt_speed_mps) / w;
+  const SpinPole pole = spin_pole(k);
+  f.spin_pole_at_infinity = pole.at_infinity;
+  if (!pole.at_infinity) {  // at infinity the position fields are left as they are
+    f.spin_pole_x_m = pole.x_m;
+    f.spin_pole_y_m = pole.y_m;
   }
 }
 
@@ -461,7 +505,7 @@ TrackForces TrackModuleContact::evaluate(const TrackKinematics& k, const TrackLo
 // largest unit part (static_assert above): no checks per call on this path.
 bool TrackModuleContact::prepare(const TrackKinematics& k, std::span<const double>, std::span<double>,
                                  LoadFreePart& part) const {
-  unit_friction(p_, WheelStats{wheel_stats_[0], wheel_stats_[1], wheel_stats_[2]}, k,
+  unit_friction<true>(p_, WheelStats{wheel_stats_[0], wheel_stats_[1], wheel_stats_[2]}, k,
                 UnitFriction(part.data.data(), p_.wheel_x_m.size()));
   return true;
 }
