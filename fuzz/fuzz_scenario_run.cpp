@@ -50,8 +50,20 @@ void run_briefly(const analysis::ModelEntry& model, const io::Document& doc, con
   s.integrator.max_wall_time_s = std::min(s.integrator.max_wall_time_s, 0.5);
   s.integrator.fixed_step_s = std::max(s.integrator.fixed_step_s, s.duration_s / 4000.0);
   analysis::RunOutcome out;
+  // The model's memory maps where the run ended (the rut map): finite, within their declared size.
+  const auto maps = prep.model->memory_maps();
+  sim::Snapshots at_end;
+  at_end.at_end = [&](const sim::ModelData& d) {
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+      const auto rows = prep.model->memory_map(k, d);
+      if (rows.size() % maps[k].columns.size() != 0) fail("a memory map with a partial row");
+      if (rows.size() / maps[k].columns.size() > maps[k].max_rows) fail("a memory map beyond its declared size");
+      for (const double v : rows)
+        if (!std::isfinite(v)) fail("non-finite value in memory map " + maps[k].name);
+    }
+  };
   try {
-    out = analysis::run_prepared(prep);
+    out = analysis::run_prepared(prep, {}, {}, at_end);
   } catch (const ConfigError&) {
     return;  // refused before starting (a fixed step beyond the stability limit, a budget)
   }
