@@ -484,8 +484,8 @@ int print_columns(const std::string& scenario, const std::vector<std::string>& s
   if (memory_maps) {
     const auto maps = prep.model->memory_maps();
     if (maps.empty())
-      throw UsageError(fmt::format("{}: the {} model keeps no memory maps here (the rut map needs contact.model: "
-                                   "soft_soil)",
+      throw UsageError(fmt::format("{}: the {} model keeps no memory maps here (a rut map needs soft ground: "
+                                   "contact.model: soft_soil, or the ride model)",
                                    scenario, prep.model->name()));
     for (const auto& m : maps) {
       fmt::print("{}.csv: {}\n\n| column | unit | meaning |\n|---|---|---|\n", m.name, m.doc);

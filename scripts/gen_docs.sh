@@ -66,4 +66,10 @@ bin="${1:-$here/build/trackdyn}"
   echo "ordered by X then Y; its largest size is set by \`contact.soft_soil.max_grid_tiles\`."
   echo
   "$bin" columns "$here/examples/scenarios/soft_m113_lete_sand_steady_turn.yaml" --memory-maps
+  echo
+  echo "## memory maps: rut_profile.csv of \`trackdyn run --out\` (ride model)"
+  echo
+  echo "The ride model's terrain memory where the run ended, one row per road grid point the track pressed."
+  echo
+  "$bin" columns "$here/examples/scenarios/ride_grade_e_sandy_loam_60kmh.yaml" --memory-maps
 } > "$here/docs/columns.md"

@@ -138,6 +138,13 @@ check "no event: no nan in the table" lacks "$out" "nan"
 check "no event: empty CSV cells" contains "$(cat "$work/ts_none/timestep_study.csv")" "fixed_rk4,0.01,,,"
 # stationary and study timestep need a planar scenario: another model is named, not a missing field.
 ride="$scen/ride_grade_e_sandy_loam_60kmh.yaml"
+check "ride run writes its rut profile" run 0 run "$ride" --set duration_s=1 --out "$work/ride_rut" -q
+check "rut profile header" contains "$(head -1 "$work/ride_rut/rut_profile.csv")" "x_m,road_height_m,rut_depth_m"
+check "rut profile listed" contains "$(cat "$work/ride_rut/summary.json")" '"rut_profile.csv"'
+check "memory-map columns of the ride model" run 0 columns "$ride" --memory-maps
+check "memory-map columns name the rut depth" contains "$out" "rut_depth_m"
+check "no memory maps on hard ground" run 2 columns "$scen/brake_turn_kb1.3.yaml" --memory-maps
+check "no memory maps named" contains "$err" "no memory maps"
 check "stationary on a ride scenario exit 2" run 2 stationary "$ride" --out "$work/st_ride"
 check "stationary names the model" contains "$err" "ride_grade_e_sandy_loam_60kmh.yaml: field 'model': \`trackdyn stationary\` needs a scenario of the planar model (model: planar), this scenario's model is 'ride'"
 check "stationary: not a missing terrain" lacks "$err" "missing required field"

@@ -247,3 +247,43 @@ TEST(Ride, NoStaticEquilibriumIsAnImpossibleStatusNotBadInput) {
   // The bundled soil has one.
   EXPECT_TRUE(analysis::prepare_scenario(kScenario, {"duration_s=1"}).impossible.empty());
 }
+
+// The ride model's memory map (rut_profile.csv of `trackdyn run --out`): the road the track pressed, from
+// behind the start to beyond the distance travelled, as deep as the deepest sinkage the run reported;
+// the rut bottom h - z_max lies below the road surface everywhere.
+TEST(Ride, TheRutProfileIsTheRoadTheTrackPressed) {
+  const auto p = prepare_ride(kScenario, {"duration_s=3"});
+  const sim::Model& m = *p.model;
+  const auto maps = m.memory_maps();
+  ASSERT_EQ(maps.size(), 1u);
+  EXPECT_EQ(maps[0].name, "rut_profile");
+  ASSERT_EQ(maps[0].columns.size(), 3u);
+  std::vector<double> rows;
+  double deepest = 0.0, travelled = 0.0;
+  const std::size_t zs = col(m, "max_sinkage_m"), xs = col(m, "distance_m");
+  auto opt = p.options;
+  opt.output_interval_s = 0.005;
+  sim::Snapshots at_end;
+  at_end.at_end = [&](const sim::ModelData& d) { rows = m.memory_map(0, d); };
+  const auto r = sim::simulate(m, opt, [&](const sim::Sample& s) {
+    deepest = std::max(deepest, s.y[zs]);
+    travelled = std::max(travelled, s.y[xs]);
+  }, {}, nullptr, at_end);
+  ASSERT_EQ(r.status, sim::Status::Completed) << r.message;
+  ASSERT_EQ(rows.size() % 3, 0u);
+  ASSERT_GT(rows.size() / 3, 100u);
+  EXPECT_LE(rows.size() / 3, maps[0].max_rows);
+  double x_min = 1e9, x_max = -1e9, z_max = 0.0;
+  for (std::size_t k = 0; k < rows.size(); k += 3) {
+    x_min = std::min(x_min, rows[k]);
+    x_max = std::max(x_max, rows[k]);
+    EXPECT_GT(rows[k + 2], 0.0);
+    z_max = std::max(z_max, rows[k + 2]);
+    if (k > 0) {
+      EXPECT_GT(rows[k], rows[k - 3]);  // along the road, each grid point once
+    }
+  }
+  EXPECT_LT(x_min, 0.0);              // the ground under the parked vehicle
+  EXPECT_GT(x_max, travelled);        // and the road it drove on
+  EXPECT_NEAR(z_max, deepest, 0.01 * deepest);  // (the outputs are samples; the memory keeps every step)
+}

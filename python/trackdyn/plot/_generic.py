@@ -57,7 +57,28 @@ def plot_one(run, out_dir):
         axes[-1, 0].set_xlabel("time [s]")
         fig.suptitle(f"{run.title}\n{run.status_line()}", fontsize=9)
         paths.append(save(fig, out_dir, "overview.png"))
+    prof = run.memory_maps.get("rut_profile")
+    if prof is not None and len(prof.get("x_m", [])) > 0:
+        paths.append(_rut_profile(run, prof, out_dir))
     return paths
+
+
+def _rut_profile(run, prof, out_dir):
+    """rut_profile.png: the road surface and the bottom of the rut the track left (the ride model's terrain
+    memory where the run ended)."""
+    x, h, z = prof["x_m"], prof["road_height_m"], prof["rut_depth_m"]
+    fig, (ax, ax2) = figure(2, 1, figsize=(8, 4.5), sharex=True)
+    ax.plot(x, 1e3 * h, lw=0.7, label="road surface")
+    ax.plot(x, 1e3 * (h - z), lw=0.7, label="rut bottom")
+    ax.set_ylabel("height [mm]")
+    ax.legend(fontsize=7, loc="upper right")
+    ax.grid(alpha=0.3)
+    ax2.plot(x, 1e3 * z, "C1", lw=0.7)
+    ax2.set_ylabel("rut depth [mm]")
+    ax2.set_xlabel("distance along the road [m]")
+    ax2.grid(alpha=0.3)
+    fig.suptitle(f"{run.title}\nthe rut the track left (deepest {1e3 * max(z):.3g} mm)", fontsize=9)
+    return save(fig, out_dir, "rut_profile.png")
 
 
 def plot(runs, out_dir=None):

@@ -747,6 +747,26 @@ std::string RideModel::describe_state(std::span<const double> x, int /*mode*/) c
 // The suspension's time scales (the soil under a wheel is softer than a stiff spring, so a spring far
 // beyond its plausible rate sets the fastest one): wheel hop sqrt(m_w / k), its damping m_w / c, hull
 // heave sqrt(m_h / (n k)).
+std::vector<sim::MemoryMapInfo> RideModel::memory_maps() const {
+  return {{"rut_profile",
+           "the terrain memory where the run ended: one row per grid point of the road the track pressed",
+           {{"x_m", "m", "distance along the road (the run starts with the rear end wheel near x = 0)"},
+            {"road_height_m", "m", "height of the undisturbed road surface (ISO 8608 profile), + up"},
+            {"rut_depth_m", "m", "rut depth: the largest sinkage below the road surface reached there"}},
+           road_h_.size(),
+           fmt::format("ground.sample_spacing_m = {:g} m over the {} points this run may reach", s_.sample_spacing_m,
+                       road_h_.size())}};
+}
+
+std::vector<double> RideModel::memory_map(std::size_t k, const sim::ModelData& data) const {
+  if (k != 0) return {};
+  const TerrainGrid& g = static_cast<const RideData&>(data).grid;
+  std::vector<double> rows;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (g.max_sinkage_at(i) > 0.0) rows.insert(rows.end(), {g.x_at(i), g.height_at(i), g.max_sinkage_at(i)});
+  return rows;
+}
+
 std::vector<sim::TimeScale> RideModel::time_scales() const {
   const auto& v = s_.vehicle;
   const double k = v.suspension_stiffness_N_per_m, c = v.suspension_damping_Ns_per_m, mw = v.road_wheel_mass_kg;

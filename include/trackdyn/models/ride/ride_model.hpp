@@ -220,6 +220,10 @@ class RideModel final : public sim::Model {
   std::vector<double> breakpoints() const override;
   std::string describe_state(std::span<const double> x, int mode) const override;
   std::vector<sim::TimeScale> time_scales() const override;
+  // "rut_profile": the terrain memory where the run ended, every grid point the track pressed (x, the
+  // road's height there, the rut depth: the largest sinkage).
+  std::vector<sim::MemoryMapInfo> memory_maps() const override;
+  std::vector<double> memory_map(std::size_t k, const sim::ModelData& data) const override;
 
   const RideSetup& setup() const { return s_; }
   std::size_t wheel_count() const { return nw_; }
