@@ -57,7 +57,9 @@ void write_file(const fs::path& path, const std::string& text) {
   if (!f) throw ConfigError(path.string(), "", "cannot write this file");
 }
 
-std::string model_description(const analysis::PreparedScenario& prep, const std::string& id, const std::string& guid) {
+std::string model_description(const analysis::PreparedScenario& prep, const std::string& id, const std::string& guid,
+                              int version) {
+  const bool v3 = version == 3;
   const sim::Model& m = *prep.model;
   const auto& in = m.input_variables();
   const auto& out = m.output_variables();
@@ -71,16 +73,25 @@ std::string model_description(const analysis::PreparedScenario& prep, const std:
   for (const auto& p : params) units.insert(p.unit);
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   x += fmt::format(
-      "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" generationTool=\"trackdyn "
-      "{}\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">\n",
-      xml_escape(prep.setup.name.empty() ? id : prep.setup.name), guid, xml_escape(prep.setup.description),
-      trackdyn::version());
-  x += fmt::format(
-      "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" "
-      "canInterpolateInputs=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" "
-      "canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"false\" "
-      "providesDirectionalDerivative=\"false\"/>\n",
-      id);
+      "<fmiModelDescription fmiVersion=\"{}\" modelName=\"{}\" {}=\"{}\" description=\"{}\" generationTool=\"trackdyn "
+      "{}\" variableNamingConvention=\"structured\"{}>\n",
+      v3 ? "3.0" : "2.0", xml_escape(prep.setup.name.empty() ? id : prep.setup.name), v3 ? "instantiationToken" : "guid",
+      guid, xml_escape(prep.setup.description), trackdyn::version(), v3 ? "" : " numberOfEventIndicators=\"0\"");
+  if (v3)
+    x += fmt::format(
+        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" "
+        "canBeInstantiatedOnlyOncePerProcess=\"false\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"false\" "
+        "providesDirectionalDerivatives=\"false\" providesAdjointDerivatives=\"false\" hasEventMode=\"false\" "
+        "mightReturnEarlyFromDoStep=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\" "
+        "providesIntermediateUpdate=\"false\"/>\n",
+        id);
+  else
+    x += fmt::format(
+        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" "
+        "canInterpolateInputs=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" "
+        "canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"false\" "
+        "providesDirectionalDerivative=\"false\"/>\n",
+        id);
   x += "  <UnitDefinitions>\n";
   for (const auto& u : units) x += fmt::format("    <Unit name=\"{}\"/>\n", xml_escape(u));
   x += "  </UnitDefinitions>\n";
@@ -90,42 +101,57 @@ std::string model_description(const analysis::PreparedScenario& prep, const std:
                    prep.setup.duration_s, prep.setup.integrator.relative_tolerance,
                    prep.setup.output_interval_s > 0 ? prep.setup.output_interval_s : 0.01);
   x += "  <ModelVariables>\n";
+  // One real variable: FMI 2.0's ScalarVariable with a Real element, FMI 3.0's Float64 element. `attributes`
+  // are those of the variable (causality ...), `value` those of its type (unit, start, min, max).
+  auto variable = [&](const std::string& name, unsigned vr, const std::string& attributes, const std::string& doc,
+                      const std::string& value) {
+    if (v3)
+      return fmt::format("    <Float64 name=\"{}\" valueReference=\"{}\" {} description=\"{}\" {}/>\n", xml_escape(name),
+                         vr, attributes, xml_escape(doc), value);
+    return fmt::format("    <ScalarVariable name=\"{}\" valueReference=\"{}\" {} description=\"{}\">\n      <Real {}/>\n"
+                       "    </ScalarVariable>\n",
+                       xml_escape(name), vr, attributes, xml_escape(doc), value);
+  };
   unsigned vr = 0;
   for (std::size_t k = 0; k < in.size(); ++k) {
     const auto& v = in[k];
-    const double start = u0[k];
-    x += fmt::format(
-        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"input\" variability=\"continuous\" "
-        "description=\"{}\">\n      <Real unit=\"{}\" start=\"{}\"{}{}/>\n    </ScalarVariable>\n",
-        xml_escape(capi::fmu_variable_name(true, v)), vr++, xml_escape(v.doc), xml_escape(v.unit), real_text(start),
-        std::isfinite(v.min) ? fmt::format(" min=\"{}\"", v.min) : "",
-        std::isfinite(v.max) ? fmt::format(" max=\"{}\"", v.max) : "");
+    x += variable(capi::fmu_variable_name(true, v), vr++, "causality=\"input\" variability=\"continuous\"", v.doc,
+                  fmt::format("unit=\"{}\" start=\"{}\"{}{}", xml_escape(v.unit), real_text(u0[k]),
+                              std::isfinite(v.min) ? fmt::format(" min=\"{}\"", v.min) : "",
+                              std::isfinite(v.max) ? fmt::format(" max=\"{}\"", v.max) : ""));
   }
   for (const auto& v : out) {
     const bool discrete = v.unit == "mode" || v.unit == "-";
-    x += fmt::format(
-        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"output\" variability=\"{}\" "
-        "initial=\"calculated\" description=\"{}\">\n      <Real unit=\"{}\"/>\n    </ScalarVariable>\n",
-        xml_escape(capi::fmu_variable_name(false, v)), vr++, discrete ? "discrete" : "continuous", xml_escape(v.doc),
-        xml_escape(v.unit));
+    x += variable(capi::fmu_variable_name(false, v), vr++,
+                  fmt::format("causality=\"output\" variability=\"{}\" initial=\"calculated\"",
+                              discrete ? "discrete" : "continuous"),
+                  v.doc, fmt::format("unit=\"{}\"", xml_escape(v.unit)));
   }
-  // Parameters: set before fmi2ExitInitializationMode (applied as --set overrides, checked as they are).
+  // Parameters: set before ExitInitializationMode (applied as --set overrides, checked as they are).
   for (const auto& p : params)
-    x += fmt::format(
-        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"parameter\" variability=\"fixed\" "
-        "initial=\"exact\" description=\"{}\">\n      <Real unit=\"{}\" start=\"{}\"/>\n    </ScalarVariable>\n",
-        xml_escape(capi::fmu_parameter_name(p)), vr++, xml_escape(p.doc), xml_escape(p.unit), real_text(p.start));
-  x += "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n";
-  for (std::size_t k = 0; k < out.size(); ++k) x += fmt::format("      <Unknown index=\"{}\"/>\n", in.size() + k + 1);
-  x += "    </Outputs>\n    <InitialUnknowns>\n";
-  for (std::size_t k = 0; k < out.size(); ++k) x += fmt::format("      <Unknown index=\"{}\"/>\n", in.size() + k + 1);
-  x += "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n";
+    x += variable(capi::fmu_parameter_name(p), vr++, "causality=\"parameter\" variability=\"fixed\" initial=\"exact\"",
+                  p.doc, fmt::format("unit=\"{}\" start=\"{}\"", xml_escape(p.unit), real_text(p.start)));
+  x += "  </ModelVariables>\n  <ModelStructure>\n";
+  // The outputs and the initial unknowns: FMI 2.0 names them by index (from 1), FMI 3.0 by value reference.
+  for (const char* kind : {"Outputs", "InitialUnknowns"}) {
+    if (!v3) x += fmt::format("    <{}>\n", kind);
+    for (std::size_t k = 0; k < out.size(); ++k)
+      x += v3 ? fmt::format("    <{} valueReference=\"{}\"/>\n", kind == std::string("Outputs") ? "Output" : "InitialUnknown",
+                            in.size() + k)
+              : fmt::format("      <Unknown index=\"{}\"/>\n", in.size() + k + 1);
+    if (!v3) x += fmt::format("    </{}>\n", kind);
+  }
+  x += "  </ModelStructure>\n</fmiModelDescription>\n";
   return x;
 }
 }  // namespace
 
+const char* fmu_platform_folder(int fmi_version) { return fmi_version == 3 ? "x86_64-linux" : "linux64"; }
+
 std::string stage_fmu(const analysis::PreparedScenario& prep, const std::string& id, const fs::path& binary,
-                      const fs::path& dir) {
+                      const fs::path& dir, int fmi_version) {
+  if (fmi_version != 2 && fmi_version != 3)
+    throw ConfigError({}, "--fmi-version", fmt::format("expected 2 or 3, got {}", fmi_version));
   bool ok = !id.empty() && !(id[0] >= '0' && id[0] <= '9');
   for (char c : id) ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_');
   if (!ok)
@@ -133,10 +159,11 @@ std::string stage_fmu(const analysis::PreparedScenario& prep, const std::string&
   if (!fs::is_regular_file(binary))
     throw ConfigError({}, "fmu", fmt::format("the FMU binary '{}' is missing (build the trackdyn_fmu target)", binary.string()));
   const std::string guid = guid_of(prep, id);
-  fs::create_directories(dir / "binaries" / "linux64");
+  const fs::path binaries = dir / "binaries" / fmu_platform_folder(fmi_version);
+  fs::create_directories(binaries);
   fs::create_directories(dir / "resources");
-  write_file(dir / "modelDescription.xml", model_description(prep, id, guid));
-  fs::copy_file(binary, dir / "binaries" / "linux64" / (id + ".so"), fs::copy_options::overwrite_existing);
+  write_file(dir / "modelDescription.xml", model_description(prep, id, guid, fmi_version));
+  fs::copy_file(binary, binaries / (id + ".so"), fs::copy_options::overwrite_existing);
   for (const auto& f : prep.echo) write_file(dir / "resources" / f.name, f.text);
   write_file(dir / "resources" / capi::kFmuGuidFile, guid + "\n");
   return guid;
@@ -153,12 +180,15 @@ void add_fmu_command(CLI::App& app, int& exit_code) {
     std::string scenario, out;
     std::vector<std::string> sets;
     bool quiet = false;
+    int fmi_version = 2;
   };
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("fmu", "package a scenario as an FMI 2.0 co-simulation FMU (docs/cosimulation.md)");
+  auto* cmd = app.add_subcommand("fmu", "package a scenario as an FMI 2.0 or 3.0 co-simulation FMU (docs/cosimulation.md)");
   cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
   cmd->add_option("--out", o->out, "the FMU file to write, NAME.fmu (NAME is its model identifier)")->required();
   cmd->add_option("--set", o->sets, "override a scenario parameter, e.g. drive.cletrac.brake_factor=1.4");
+  cmd->add_option("--fmi-version", o->fmi_version, "the FMI version of the FMU: 2 (FMI 2.0, the default) or 3 (FMI 3.0)")
+      ->check(CLI::IsMember({2, 3}));
   cmd->add_flag("--quiet,-q", o->quiet, "no report on stdout");
   cmd->callback([o, &exit_code] {
     const fs::path out(o->out);
@@ -180,7 +210,7 @@ void add_fmu_command(CLI::App& app, int& exit_code) {
     std::string guid;
     int rc = 0;
     try {
-      guid = stage_fmu(prep, out.stem().string(), fmu_binary(), staging);
+      guid = stage_fmu(prep, out.stem().string(), fmu_binary(), staging, o->fmi_version);
       rc = run_program({TRACKDYN_ZIP, "-q", "-r", "-X", tmp.string(), "modelDescription.xml", "binaries", "resources"},
                        {}, staging.string());
     } catch (...) {
@@ -198,8 +228,9 @@ void add_fmu_command(CLI::App& app, int& exit_code) {
     fs::rename(tmp, out);
     unregister_temp_file(tmp);
     if (!o->quiet)
-      fmt::print("{}: {} inputs, {} outputs, {} parameters, GUID {}\n", o->out, prep.model->input_variables().size(),
-                 prep.model->output_variables().size(), capi::fmu_parameters(prep).size(), guid);
+      fmt::print("{}: FMI {}.0, {} inputs, {} outputs, {} parameters, {} {}\n", o->out, o->fmi_version,
+                 prep.model->input_variables().size(), prep.model->output_variables().size(),
+                 capi::fmu_parameters(prep).size(), o->fmi_version == 3 ? "instantiation token" : "GUID", guid);
     exit_code = kOk;
   });
 }

@@ -35,6 +35,26 @@ mkdir "$work/res" && (cd "$work/res" && unzip -q "$work/brake_turn.fmu" 'resourc
 "$exe" run "$work/res/resources/scenario.yaml" -q > /dev/null 2>&1
 check "packaged scenario runs" "[ $? -eq 0 ]"
 
+# FMI 3.0: the same scenario, its binary in binaries/x86_64-linux/, Float64 variables, an instantiation token
+"$exe" fmu "$src/examples/scenarios/brake_turn_kb1.4.yaml" --fmi-version 3 --out "$work/v3/bt3.fmu" > "$work/out3.txt" 2>&1
+check "FMI 3.0 into a missing folder: exit 2" "[ $? -eq 2 ]"
+mkdir "$work/v3"
+"$exe" fmu "$src/examples/scenarios/brake_turn_kb1.4.yaml" --fmi-version 3 --out "$work/v3/bt3.fmu" > "$work/out3.txt" 2>&1
+check "FMI 3.0 exit 0" "[ $? -eq 0 ]"
+check "FMI 3.0 summary" "grep -q 'FMI 3.0, 2 inputs, [0-9]* outputs, [0-9]* parameters, instantiation token {' '$work/out3.txt'"
+list3=$(unzip -Z1 "$work/v3/bt3.fmu")
+check "FMI 3.0 binary folder" "grep -qx 'binaries/x86_64-linux/bt3.so' <<< \"\$list3\""
+xml3=$(unzip -p "$work/v3/bt3.fmu" modelDescription.xml)
+check "fmiVersion 3.0" "grep -q 'fmiVersion=\"3.0\"' <<< \"\$xml3\""
+check "instantiation token matches" "grep -q \"instantiationToken=\\\"\$(unzip -p '$work/v3/bt3.fmu' resources/guid.txt)\\\"\" <<< \"\$xml3\""
+check "Float64 input" "grep -q '<Float64 name=\"inputs.brake_torque_Nm\" valueReference=\"1\" causality=\"input\" variability=\"continuous\" .*unit=\"N m\" start=' <<< \"\$xml3\""
+check "Float64 parameter" "grep -q '<Float64 name=\"parameters.drive.cletrac.brake_factor\" .*causality=\"parameter\" variability=\"fixed\" .*start=\"1.4\"' <<< \"\$xml3\""
+check "no FMI 2.0 elements" "! grep -q -e ScalarVariable -e '<Real' -e 'guid=' <<< \"\$xml3\""
+check "outputs by value reference" "grep -q '<Output valueReference=\"2\"/>' <<< \"\$xml3\""
+"$exe" fmu "$src/examples/scenarios/brake_turn_kb1.4.yaml" --fmi-version 4 --out "$work/v3/bad.fmu" 2> "$work/err.txt"
+check "FMI version 4 refused" "[ $? -ne 0 ] && [ ! -e '$work/v3/bad.fmu' ]"
+rm -rf "$work/v3" "$work/out3.txt"
+
 "$exe" fmu "$src/examples/scenarios/brake_turn_kb1.4.yaml" --out "$work/bad-name.fmu" 2> "$work/err.txt"
 check "bad name exit 2" "[ $? -eq 2 ]"
 check "bad name message" "grep -q 'C identifier' '$work/err.txt'"

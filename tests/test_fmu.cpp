@@ -1,6 +1,7 @@
-// An FMI 2.0 co-simulation importer written from the standard's C signatures (capi/fmi2.h): it loads the
-// FMU's binary with dlopen, instantiates it, steps it with communication steps of 1 ms and 10 ms, and
-// compares with the native step API; misuse must be fmi2Error with a logged message.
+// FMI 2.0 and 3.0 co-simulation importers written from the standards' C signatures (capi/fmi2.h,
+// capi/fmi3.h): they load the FMU's binary with dlopen, instantiate it, step it with communication steps
+// of 1 ms and 10 ms, and compare with the native step API; misuse must be fmi2Error / fmi3Error with a
+// logged message.
 #include <dlfcn.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "../capi/fmi2.h"
+#include "../capi/fmi3.h"
 #include "fmu_command.hpp"
 #include "trackdyn/scenarios/registry.hpp"
 #include "trackdyn/solver/simulator.hpp"
@@ -49,6 +51,13 @@ std::string attribute(const std::string& xml, std::size_t from, const std::strin
   if (a == std::string::npos) return {};
   const std::size_t b = a + key.size();
   return xml.substr(b, xml.find('"', b) - b);
+}
+
+std::string read_model_description(const fs::path& dir) {
+  std::ifstream f(dir / "modelDescription.xml");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
 }
 
 // An unpacked FMU: its folder, model description (GUID, value references by name) and functions.
@@ -84,10 +93,7 @@ struct Fmu {
     fs::remove_all(dir);
     const auto prep = analysis::prepare_scenario(scenario, overrides);
     cli::stage_fmu(prep, id, cli::fmu_binary(), dir);
-    std::ifstream f(dir / "modelDescription.xml");
-    std::stringstream ss;
-    ss << f.rdbuf();
-    xml = ss.str();
+    xml = read_model_description(dir);
     guid = attribute(xml, 0, "guid");
     for (std::size_t at = xml.find("<ScalarVariable "); at != std::string::npos; at = xml.find("<ScalarVariable ", at + 1)) {
       const std::string name = attribute(xml, at, "name");
@@ -151,6 +157,129 @@ struct Fmu {
     EXPECT_EQ(get_real(c, refs.data(), refs.size(), y.data()), fmi2OK);
     return y;
   }
+  // The calls of a run, as compare() makes them.
+  bool begin_initialization(fmi2Component c) { return setup(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK && enter(c) == fmi2OK; }
+  bool end_initialization(fmi2Component c) { return exit(c) == fmi2OK; }
+  bool step(fmi2Component c, double t, double h) { return do_step(c, t, h, fmi2True) == fmi2OK; }
+  bool finish(fmi2Component c) { return terminate(c) == fmi2OK; }
+};
+
+void logger3(fmi3InstanceEnvironment, fmi3Status status, fmi3String category, fmi3String message) {
+  g_log.push_back(std::string(category) + " [" + std::to_string(static_cast<int>(status)) + "] " + message);
+}
+
+// An unpacked FMI 3.0 FMU (`trackdyn fmu --fmi-version 3`): its model description and functions.
+struct Fmu3 {
+  fs::path dir;
+  std::string token, resources, xml;
+  std::map<std::string, fmi3ValueReference> vr;
+  std::map<std::string, double> start;
+  std::vector<std::string> outputs;
+  fmi3ValueReference first_output = 0;
+  void* lib = nullptr;
+  fmi3InstantiateCoSimulationTYPE* instantiate = nullptr;
+  fmi3FreeInstanceTYPE* free_instance = nullptr;
+  fmi3EnterInitializationModeTYPE* enter = nullptr;
+  fmi3ExitInitializationModeTYPE* exit = nullptr;
+  fmi3DoStepTYPE* do_step = nullptr;
+  fmi3GetFloat64TYPE* get = nullptr;
+  fmi3SetFloat64TYPE* set = nullptr;
+  fmi3TerminateTYPE* terminate = nullptr;
+  fmi3ResetTYPE* reset = nullptr;
+  fmi3GetVersionTYPE* version = nullptr;
+  fmi3GetFMUStateTYPE* get_state = nullptr;
+  fmi3SetFMUStateTYPE* set_state = nullptr;
+  fmi3FreeFMUStateTYPE* free_state = nullptr;
+
+  Fmu3(const io::Document& scenario, const std::vector<std::string>& overrides, const std::string& id) {
+    dir = fs::temp_directory_path() / ("trackdyn_fmu3_test_" + id + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    cli::stage_fmu(analysis::prepare_scenario(scenario, overrides), id, cli::fmu_binary(), dir, 3);
+    xml = read_model_description(dir);
+    token = attribute(xml, 0, "instantiationToken");
+    for (std::size_t at = xml.find("<Float64 "); at != std::string::npos; at = xml.find("<Float64 ", at + 1)) {
+      const std::string name = attribute(xml, at, "name");
+      const auto r = static_cast<fmi3ValueReference>(std::stoul(attribute(xml, at, "valueReference")));
+      vr[name] = r;
+      if (attribute(xml, at, "causality") == "output") {
+        if (outputs.empty()) first_output = r;
+        outputs.push_back(name);
+      } else {
+        start[name] = std::stod(attribute(xml, at, "start"));
+      }
+    }
+    resources = (dir / "resources").string() + "/";  // FMI 3.0: a native path with its trailing separator
+    lib = dlopen((dir / "binaries" / "x86_64-linux" / (id + ".so")).c_str(), RTLD_NOW | RTLD_LOCAL);
+    EXPECT_NE(lib, nullptr) << dlerror();
+    auto sym = [&](const char* name) {
+      void* p = lib ? dlsym(lib, name) : nullptr;
+      EXPECT_NE(p, nullptr) << name;
+      return p;
+    };
+    instantiate = reinterpret_cast<fmi3InstantiateCoSimulationTYPE*>(sym("fmi3InstantiateCoSimulation"));
+    free_instance = reinterpret_cast<fmi3FreeInstanceTYPE*>(sym("fmi3FreeInstance"));
+    enter = reinterpret_cast<fmi3EnterInitializationModeTYPE*>(sym("fmi3EnterInitializationMode"));
+    exit = reinterpret_cast<fmi3ExitInitializationModeTYPE*>(sym("fmi3ExitInitializationMode"));
+    do_step = reinterpret_cast<fmi3DoStepTYPE*>(sym("fmi3DoStep"));
+    get = reinterpret_cast<fmi3GetFloat64TYPE*>(sym("fmi3GetFloat64"));
+    set = reinterpret_cast<fmi3SetFloat64TYPE*>(sym("fmi3SetFloat64"));
+    terminate = reinterpret_cast<fmi3TerminateTYPE*>(sym("fmi3Terminate"));
+    reset = reinterpret_cast<fmi3ResetTYPE*>(sym("fmi3Reset"));
+    version = reinterpret_cast<fmi3GetVersionTYPE*>(sym("fmi3GetVersion"));
+    get_state = reinterpret_cast<fmi3GetFMUStateTYPE*>(sym("fmi3GetFMUState"));
+    set_state = reinterpret_cast<fmi3SetFMUStateTYPE*>(sym("fmi3SetFMUState"));
+    free_state = reinterpret_cast<fmi3FreeFMUStateTYPE*>(sym("fmi3FreeFMUState"));
+    // every common and co-simulation function is exported
+    for (const char* name :
+         {"fmi3SetDebugLogging", "fmi3InstantiateModelExchange", "fmi3InstantiateScheduledExecution", "fmi3EnterEventMode",
+          "fmi3GetFloat32", "fmi3SetFloat32", "fmi3GetInt8", "fmi3SetInt8", "fmi3GetUInt8", "fmi3SetUInt8", "fmi3GetInt16",
+          "fmi3SetInt16", "fmi3GetUInt16", "fmi3SetUInt16", "fmi3GetInt32", "fmi3SetInt32", "fmi3GetUInt32", "fmi3SetUInt32",
+          "fmi3GetInt64", "fmi3SetInt64", "fmi3GetUInt64", "fmi3SetUInt64", "fmi3GetBoolean", "fmi3SetBoolean",
+          "fmi3GetString", "fmi3SetString", "fmi3GetBinary", "fmi3SetBinary", "fmi3GetClock", "fmi3SetClock",
+          "fmi3GetNumberOfVariableDependencies", "fmi3GetVariableDependencies", "fmi3SerializedFMUStateSize",
+          "fmi3SerializeFMUState", "fmi3DeserializeFMUState", "fmi3GetDirectionalDerivative", "fmi3GetAdjointDerivative",
+          "fmi3EnterConfigurationMode", "fmi3ExitConfigurationMode", "fmi3GetIntervalDecimal", "fmi3GetIntervalFraction",
+          "fmi3GetShiftDecimal", "fmi3GetShiftFraction", "fmi3SetIntervalDecimal", "fmi3SetIntervalFraction",
+          "fmi3SetShiftDecimal", "fmi3SetShiftFraction", "fmi3EvaluateDiscreteStates", "fmi3UpdateDiscreteStates",
+          "fmi3EnterStepMode", "fmi3GetOutputDerivatives"})
+      sym(name);
+  }
+  ~Fmu3() {
+    if (lib) dlclose(lib);
+    fs::remove_all(dir);
+  }
+  Fmu3(const Fmu3&) = delete;
+  Fmu3& operator=(const Fmu3&) = delete;
+
+  fmi3Instance make(const char* name = "test") {
+    return instantiate(name, token.c_str(), resources.c_str(), fmi3False, fmi3False, fmi3False, fmi3False, nullptr, 0,
+                       nullptr, logger3, nullptr);
+  }
+  std::vector<double> read_outputs(fmi3Instance c) const {
+    std::vector<fmi3ValueReference> refs;
+    for (std::size_t k = 0; k < outputs.size(); ++k) refs.push_back(first_output + static_cast<fmi3ValueReference>(k));
+    std::vector<double> y(refs.size());
+    EXPECT_EQ(get(c, refs.data(), refs.size(), y.data(), y.size()), fmi3OK);
+    return y;
+  }
+  // One doStep; its flags as they came back.
+  struct Step {
+    fmi3Status status;
+    bool event, terminate, early;
+    double last;
+  };
+  Step step_flags(fmi3Instance c, double t, double h) {
+    Step s{fmi3Fatal, true, true, true, -1.0};
+    s.status = do_step(c, t, h, fmi3True, &s.event, &s.terminate, &s.early, &s.last);
+    return s;
+  }
+  bool begin_initialization(fmi3Instance c) { return enter(c, fmi3False, 0.0, 0.0, fmi3False, 0.0) == fmi3OK; }
+  bool end_initialization(fmi3Instance c) { return exit(c) == fmi3OK; }
+  bool step(fmi3Instance c, double t, double h) {
+    const Step s = step_flags(c, t, h);  // a full step: no event, no early return, at its end
+    return s.status == fmi3OK && !s.event && !s.terminate && !s.early && s.last == t + h;
+  }
+  bool finish(fmi3Instance c) { return terminate(c) == fmi3OK; }
 };
 
 // Largest relative output difference between the FMU and the native step API over `n` communication steps of
@@ -161,24 +290,25 @@ struct Comparison {
 };
 
 // `set_up(c, initialization_mode)` is called before and in initialisation mode (e.g. to set parameters).
-Comparison compare(Fmu& fmu, const std::string& scenario, const std::vector<std::string>& overrides, double h, int n,
-                   const std::function<void(fmi2Component, bool)>& set_up = {}) {
+// `FmuT` is Fmu (FMI 2.0) or Fmu3 (FMI 3.0).
+template <class FmuT>
+Comparison compare(FmuT& fmu, const std::string& scenario, const std::vector<std::string>& overrides, double h, int n,
+                   const std::function<void(void*, bool)>& set_up = {}) {
   Comparison r;
   const auto prep = analysis::prepare_scenario(scenario, overrides);
   sim::Simulator native(*prep.model, prep.setup.integrator);
   native.initialize();
-  fmi2Component c = fmu.make();
+  void* c = fmu.make();
   EXPECT_NE(c, nullptr);
   if (!c) return r;
-  EXPECT_EQ(fmu.setup(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
   if (set_up) set_up(c, false);
-  EXPECT_EQ(fmu.enter(c), fmi2OK);
+  EXPECT_TRUE(fmu.begin_initialization(c));
   if (set_up) set_up(c, true);
-  EXPECT_EQ(fmu.exit(c), fmi2OK);
+  EXPECT_TRUE(fmu.end_initialization(c));
   const auto mode = find_variable(prep.model->output_variables(), "drive_mode");
   const double mode0 = mode ? native.outputs()[*mode] : 0.0;
   for (int k = 0; k < n; ++k) {
-    EXPECT_EQ(fmu.do_step(c, k * h, h, fmi2True), fmi2OK) << (g_log.empty() ? "" : g_log.back());
+    EXPECT_TRUE(fmu.step(c, k * h, h)) << (g_log.empty() ? "" : g_log.back());
     EXPECT_TRUE(native.advance_to((k + 1) * h));
     const auto a = native.outputs();
     const auto b = fmu.read_outputs(c);
@@ -187,16 +317,20 @@ Comparison compare(Fmu& fmu, const std::string& scenario, const std::vector<std:
     if (mode && r.native_mode_step < 0 && a[*mode] != mode0) r.native_mode_step = k;
     if (mode && r.fmu_mode_step < 0 && b[*mode] != mode0) r.fmu_mode_step = k;
   }
-  EXPECT_EQ(fmu.terminate(c), fmi2OK);
+  EXPECT_TRUE(fmu.finish(c));
   fmu.free_instance(c);
   return r;
 }
 }  // namespace
 
-TEST(Fmu, BrakeTurnMatchesTheNativeStepApiAtOneAndTenMillisecondSteps) {
+namespace {
+// The brake turn (4 s) through FMU `FmuT` at 1 ms and 10 ms communication steps against the native step API.
+template <class FmuT>
+void brake_turn_matches_the_native_step_api(const std::string& id, const char* version) {
   const std::string file = kScenarios + "brake_turn_kb1.4.yaml";
-  Fmu fmu(file, {}, "brake_turn");
-  EXPECT_STREQ(fmu.version(), "2.0");
+  FmuT fmu(file, {}, id);
+  EXPECT_STREQ(fmu.version(), version);
+  EXPECT_NE(fmu.xml.find(fmt::format("fmiVersion=\"{}\"", version)), std::string::npos);
   EXPECT_EQ(fmu.vr.at("inputs.engine_torque_Nm"), 0u);
   EXPECT_EQ(fmu.vr.at("inputs.brake_torque_Nm"), 1u);
   ASSERT_TRUE(fmu.vr.count("outputs.yaw_rate_radps"));
@@ -209,15 +343,24 @@ TEST(Fmu, BrakeTurnMatchesTheNativeStepApiAtOneAndTenMillisecondSteps) {
   }
 }
 
-TEST(Fmu, M113SteadyTurnMatchesTheNativeStepApi) {
+// The M113 steady turn (2 s), likewise.
+template <class FmuT>
+void m113_steady_turn_matches_the_native_step_api(const std::string& id) {
   const std::string file = kScenarios + "m113_steady_turn.yaml";
   const std::vector<std::string> overrides = {"duration_s=3"};
-  Fmu fmu(file, overrides, "m113");
+  FmuT fmu(file, overrides, id);
   for (const double h : {1e-3, 1e-2}) {
     SCOPED_TRACE(h);
     EXPECT_LE(compare(fmu, file, overrides, h, static_cast<int>(std::lround(2.0 / h))).worst, 1e-9);
   }
 }
+}  // namespace
+
+TEST(Fmu, BrakeTurnMatchesTheNativeStepApiAtOneAndTenMillisecondSteps) {
+  brake_turn_matches_the_native_step_api<Fmu>("brake_turn", "2.0");
+}
+
+TEST(Fmu, M113SteadyTurnMatchesTheNativeStepApi) { m113_steady_turn_matches_the_native_step_api<Fmu>("m113"); }
 
 TEST(Fmu, InputsSetThroughTheFmuActAsInTheStepApi) {
   const std::string file = kScenarios + "brake_turn_kb1.4.yaml";
@@ -478,6 +621,177 @@ TEST(Fmu, ASavedStateRestoredContinuesBitForBitAsTheSavedRun) {
   EXPECT_EQ(differing(first, advance()), 0u);
   EXPECT_EQ(fmu.set_state(c, nullptr), fmi2Error);
   ASSERT_EQ(fmu.free_state(c, &saved), fmi2OK);
+  EXPECT_EQ(saved, nullptr);
+  fmu.free_instance(c);
+}
+
+// ---- FMI 3.0: the same FMU binary, through its fmi3 functions ----
+
+TEST(Fmu3, BrakeTurnMatchesTheNativeStepApiAtOneAndTenMillisecondSteps) {
+  brake_turn_matches_the_native_step_api<Fmu3>("brake_turn3", "3.0");
+}
+
+TEST(Fmu3, M113SteadyTurnMatchesTheNativeStepApi) { m113_steady_turn_matches_the_native_step_api<Fmu3>("m113_3"); }
+
+TEST(Fmu3, MisuseIsAnErrorWithALoggedMessage) {
+  const std::string file = kScenarios + "brake_turn_kb1.4.yaml";
+  Fmu3 fmu(file, {}, "misuse3");
+  auto logged = [](const std::string& what) {
+    for (const auto& m : g_log)
+      if (m.find(what) != std::string::npos) return true;
+    return false;
+  };
+  auto last = [] { return g_log.empty() ? std::string() : g_log.back(); };
+  g_log.clear();
+  // a wrong token, no resources, event mode asked for, model exchange: no instance, a message
+  EXPECT_EQ(fmu.instantiate("x", "{wrong}", fmu.resources.c_str(), 0, 0, 0, 0, nullptr, 0, nullptr, logger3, nullptr),
+            nullptr);
+  EXPECT_TRUE(logged("fmi3InstantiateCoSimulation: instantiation token '{wrong}' does not match")) << last();
+  EXPECT_EQ(fmu.instantiate("x", fmu.token.c_str(), nullptr, 0, 0, 0, 0, nullptr, 0, nullptr, logger3, nullptr), nullptr);
+  EXPECT_TRUE(logged("resourcePath is NULL"));
+  EXPECT_EQ(fmu.instantiate("x", fmu.token.c_str(), "/no/such/folder/", 0, 0, 0, 0, nullptr, 0, nullptr, logger3, nullptr),
+            nullptr);
+  EXPECT_TRUE(logged("/no/such/folder"));
+  EXPECT_EQ(fmu.instantiate("x", fmu.token.c_str(), fmu.resources.c_str(), 0, 0, fmi3True, 0, nullptr, 0, nullptr, logger3,
+                            nullptr),
+            nullptr);
+  EXPECT_TRUE(logged("eventModeUsed must be false"));
+  auto* me = reinterpret_cast<fmi3InstantiateModelExchangeTYPE*>(dlsym(fmu.lib, "fmi3InstantiateModelExchange"));
+  ASSERT_NE(me, nullptr);
+  EXPECT_EQ(me("x", fmu.token.c_str(), fmu.resources.c_str(), 0, 0, nullptr, logger3), nullptr);
+  EXPECT_TRUE(logged("co-simulation only"));
+  // without a logger (optional in FMI 3.0) an instance is still made
+  fmi3Instance quiet = fmu.instantiate("q", fmu.token.c_str(), fmu.resources.c_str(), 0, 0, 0, 0, nullptr, 0, nullptr,
+                                       nullptr, nullptr);
+  EXPECT_NE(quiet, nullptr);
+  fmu.free_instance(quiet);
+
+  fmi3Instance c = fmu.make();
+  ASSERT_NE(c, nullptr);
+  g_log.clear();
+  EXPECT_EQ(fmu.step_flags(c, 0.0, 1e-3).status, fmi3Error);  // before initialisation
+  EXPECT_TRUE(logged("fmi3DoStep: not allowed in state 'instantiated'")) << last();
+  EXPECT_EQ(fmu.enter(c, fmi3True, 1.0, 0.0, fmi3False, 0.0), fmi3Error);  // a tolerance out of range
+  EXPECT_TRUE(logged("fmi3EnterInitializationMode: tolerance 1 outside [1e-14, 0.1]")) << last();
+  ASSERT_EQ(fmu.enter(c, fmi3False, 0.0, 0.0, fmi3True, 10.0), fmi3OK);
+  EXPECT_EQ(fmu.enter(c, fmi3False, 0.0, 0.0, fmi3False, 0.0), fmi3Error);  // twice
+  EXPECT_TRUE(logged("not allowed in state 'initialization mode'"));
+  ASSERT_EQ(fmu.exit(c), fmi3OK);
+  EXPECT_EQ(fmu.step_flags(c, 0.0, -1e-3).status, fmi3Error);  // a negative step
+  EXPECT_TRUE(logged("fmi3DoStep: expected a communication step size >= 0 s, got -0.001"));
+  EXPECT_EQ(fmu.step_flags(c, 0.5, 1e-3).status, fmi3Error);  // not the FMU's time
+  EXPECT_TRUE(logged("is not the FMU's time"));
+  bool flag = false;
+  double when = 0;
+  EXPECT_EQ(fmu.do_step(c, 0.0, 1e-3, fmi3True, &flag, nullptr, &flag, &when), fmi3Error);  // a NULL flag
+  EXPECT_TRUE(logged("fmi3DoStep: NULL output argument"));
+  const fmi3ValueReference yaw = fmu.vr.at("outputs.yaw_rate_radps"), brake = fmu.vr.at("inputs.brake_torque_Nm");
+  const double one = 1.0, nan = std::nan(""), negative = -1.0;
+  EXPECT_EQ(fmu.set(c, &yaw, 1, &one, 1), fmi3Error);  // a set of an output
+  EXPECT_TRUE(logged("fmi3SetFloat64: 'outputs.yaw_rate_radps' (value reference")) << last();
+  EXPECT_EQ(fmu.set(c, &brake, 1, &nan, 1), fmi3Error);
+  EXPECT_TRUE(logged("'inputs.brake_torque_Nm': expected a finite value"));
+  EXPECT_EQ(fmu.set(c, &brake, 1, &negative, 1), fmi3Error);
+  EXPECT_TRUE(logged("brake_torque_Nm"));
+  double two[2] = {0, 0};
+  EXPECT_EQ(fmu.get(c, &yaw, 1, two, 2), fmi3Error);  // values and references disagree
+  EXPECT_TRUE(logged("fmi3GetFloat64: 2 values for 1 value references"));
+  const fmi3ValueReference beyond = 100000;
+  double v = 0;
+  EXPECT_EQ(fmu.get(c, &beyond, 1, &v, 1), fmi3Error);
+  EXPECT_TRUE(logged("no variable with value reference 100000"));
+  auto* get_int = reinterpret_cast<fmi3GetInt32TYPE*>(dlsym(fmu.lib, "fmi3GetInt32"));
+  ASSERT_NE(get_int, nullptr);
+  fmi3Int32 i = 0;
+  EXPECT_EQ(get_int(c, &brake, 1, &i, 1), fmi3Error);
+  EXPECT_TRUE(logged("fmi3GetInt32: the FMU has no such variables"));
+  auto* event_mode = reinterpret_cast<fmi3EnterEventModeTYPE*>(dlsym(fmu.lib, "fmi3EnterEventMode"));
+  ASSERT_NE(event_mode, nullptr);
+  EXPECT_EQ(event_mode(c), fmi3Error);
+  EXPECT_TRUE(logged("fmi3EnterEventMode: not supported"));
+  // after all that the instance still steps; reset starts it again from t = 0
+  EXPECT_TRUE(fmu.step(c, 0.0, 0.5)) << last();
+  double r1 = 0;
+  EXPECT_EQ(fmu.get(c, &yaw, 1, &r1, 1), fmi3OK);
+  EXPECT_EQ(fmu.terminate(c), fmi3OK);
+  EXPECT_EQ(fmu.step_flags(c, 0.5, 0.5).status, fmi3Error);  // after terminate
+  EXPECT_EQ(fmu.reset(c), fmi3OK);
+  ASSERT_TRUE(fmu.begin_initialization(c));
+  ASSERT_TRUE(fmu.end_initialization(c));
+  EXPECT_TRUE(fmu.step(c, 0.0, 0.5));
+  double r2 = 1;
+  EXPECT_EQ(fmu.get(c, &yaw, 1, &r2, 1), fmi3OK);
+  EXPECT_EQ(r1, r2);
+  EXPECT_GT(std::abs(r1), 0.1);
+  fmu.free_instance(c);
+}
+
+TEST(Fmu3, ATerminalVerdictEndsTheStepWithTerminateSimulation) {
+  // The tip-over of FMI 2.0's test: fmi3Discard, terminateSimulation, the time reached, the reason logged.
+  Fmu3 fmu(TRACKDYN_TEST_DATA_DIR "/tip_over_turn.yaml", {"vehicle.cog.height_m=1.2"}, "tip3");
+  fmi3Instance c = fmu.make();
+  ASSERT_NE(c, nullptr);
+  ASSERT_TRUE(fmu.begin_initialization(c));
+  ASSERT_TRUE(fmu.end_initialization(c));
+  g_log.clear();
+  Fmu3::Step s{fmi3OK, false, false, false, 0.0};
+  int k = 0;
+  for (; k < 2000 && s.status == fmi3OK && !s.terminate; ++k) s = fmu.step_flags(c, k * 0.01, 0.01);
+  ASSERT_EQ(s.status, fmi3Discard);
+  EXPECT_TRUE(s.terminate);
+  EXPECT_FALSE(s.event);
+  EXPECT_FALSE(s.early);
+  EXPECT_LT(k, 1900);
+  EXPECT_GT(s.last, (k - 1) * 0.01 - 1e-12);  // within the last step
+  EXPECT_LE(s.last, k * 0.01 + 1e-12);
+  ASSERT_FALSE(g_log.empty());
+  EXPECT_NE(g_log.back().find("tips over"), std::string::npos) << g_log.back();
+  EXPECT_EQ(fmu.terminate(c), fmi3OK);
+  fmu.free_instance(c);
+}
+
+TEST(Fmu3, ParametersAndStatesActAsInFmi2) {
+  const std::string file = kScenarios + "brake_turn_kb1.4.yaml";
+  Fmu3 fmu(file, {}, "params3");
+  EXPECT_NE(fmu.xml.find("canGetAndSetFMUState=\"true\""), std::string::npos);
+  const fmi3ValueReference r_kb = fmu.vr.at("parameters.drive.cletrac.brake_factor");
+  EXPECT_EQ(fmu.start.at("parameters.drive.cletrac.brake_factor"), 1.4);
+  const double kb_value = 1.55;
+  // A parameter set before initialisation: the native run with the same --set override, to 1e-9.
+  const Comparison r = compare(fmu, file, {"drive.cletrac.brake_factor=1.55"}, 1e-2, 300, [&](void* c, bool init_mode) {
+    if (!init_mode) {
+      ASSERT_EQ(fmu.set(c, &r_kb, 1, &kb_value, 1), fmi3OK) << g_log.back();
+    }
+  });
+  EXPECT_LE(r.worst, 1e-9);
+  EXPECT_GE(r.native_mode_step, 0);
+  EXPECT_EQ(r.fmu_mode_step, r.native_mode_step);
+  // A state saved at 0.5 s and restored continues bit for bit as the saved run did.
+  fmi3Instance c = fmu.make();
+  ASSERT_NE(c, nullptr);
+  ASSERT_TRUE(fmu.begin_initialization(c));
+  ASSERT_TRUE(fmu.end_initialization(c));
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(fmu.step(c, k * 0.01, 0.01));
+  g_log.clear();
+  EXPECT_EQ(fmu.set(c, &r_kb, 1, &kb_value, 1), fmi3Error);  // fixed once the run has started
+  EXPECT_NE(g_log.back().find("set it before fmi3ExitInitializationMode (or after fmi3Reset)"), std::string::npos)
+      << g_log.back();
+  fmi3FMUState saved = nullptr;
+  ASSERT_EQ(fmu.get_state(c, &saved), fmi3OK);
+  auto advance = [&] {
+    std::vector<double> y;
+    for (int k = 0; k < 100; ++k) {
+      EXPECT_TRUE(fmu.step(c, 0.5 + k * 0.01, 0.01));
+      for (double v : fmu.read_outputs(c)) y.push_back(v);
+    }
+    return y;
+  };
+  const auto first = advance();
+  ASSERT_EQ(fmu.set_state(c, saved), fmi3OK);
+  const auto again = advance();
+  ASSERT_EQ(first.size(), again.size());
+  EXPECT_EQ(std::memcmp(first.data(), again.data(), first.size() * sizeof(double)), 0);
+  ASSERT_EQ(fmu.free_state(c, &saved), fmi3OK);
   EXPECT_EQ(saved, nullptr);
   fmu.free_instance(c);
 }
