@@ -33,6 +33,21 @@ namespace trackdyn::cli {
 namespace {
 namespace dyn = trackdyn::dynamics;
 
+// A declared column list as summary.json lists it: [{name, unit, doc}, ...], after `first` if given.
+nlohmann::json columns_json(const VariableList& columns, const nlohmann::json& first = nullptr) {
+  auto out = nlohmann::json::array();
+  if (!first.is_null()) out.push_back(first);
+  for (const auto& v : columns) out.push_back({{"name", v.name}, {"unit", v.unit}, {"doc", v.doc}});
+  return out;
+}
+
+// A declared column list as the Markdown table `trackdyn columns` prints (modes are written as names),
+// after a `t_s` row when `with_time`.
+void print_column_table(const VariableList& columns, bool with_time = false) {
+  fmt::print("| column | unit | meaning |\n|---|---|---|\n{}", with_time ? "| `t_s` | s | time |\n" : "");
+  for (const auto& v : columns) fmt::print("| `{}` | {} | {} |\n", v.name, v.unit == "mode" ? "name" : v.unit, v.doc);
+}
+
 struct RunOptions {
   std::vector<std::string> scenarios;
   std::string scenario, out_dir;
@@ -83,10 +98,9 @@ struct CellMaps {
     for (const auto& [name, text] : files) out.write(name, text);
   }
   nlohmann::json json() const {
-    auto names = nlohmann::json::array(), columns = nlohmann::json::array();
+    auto names = nlohmann::json::array();
     for (const auto& f : files) names.push_back(f.first);
-    for (const auto& v : dynamics::cell_map_columns()) columns.push_back({{"name", v.name}, {"unit", v.unit}, {"doc", v.doc}});
-    return {{"times_s", times}, {"files", names}, {"columns", columns}};
+    return {{"times_s", times}, {"files", names}, {"columns", columns_json(dynamics::cell_map_columns())}};
   }
 };
 
@@ -130,11 +144,9 @@ struct MemoryMaps {
   }
   nlohmann::json json() const {
     nlohmann::json j = nlohmann::json::object();
-    for (std::size_t k = 0; k < info.size(); ++k) {
-      auto columns = nlohmann::json::array();
-      for (const auto& v : info[k].columns) columns.push_back({{"name", v.name}, {"unit", v.unit}, {"doc", v.doc}});
-      j[info[k].name] = {{"file", info[k].name + ".csv"}, {"doc", info[k].doc}, {"rows", row_count(k)}, {"columns", columns}};
-    }
+    for (std::size_t k = 0; k < info.size(); ++k)
+      j[info[k].name] = {{"file", info[k].name + ".csv"}, {"doc", info[k].doc}, {"rows", row_count(k)},
+                         {"columns", columns_json(info[k].columns)}};
     return j;
   }
 };
@@ -382,10 +394,7 @@ int run_scenario(const RunOptions& o) {
   for (const auto& m : res.stats.methods) methods.push_back({{"method", m.method}, {"from_s", m.from_s}});
   j["solver"] = {{"steps", res.stats.steps}, {"rejected_steps", res.stats.rejected_steps},
                  {"rhs_evaluations", res.stats.rhs_evaluations}, {"cpu_s", cpu}, {"rows", rows}, {"methods", methods}};
-  auto columns = nlohmann::json::array();
-  columns.push_back({{"name", "t_s"}, {"unit", "s"}, {"doc", "time"}});
-  for (const auto& v : outputs) columns.push_back({{"name", v.name}, {"unit", v.unit}, {"doc", v.doc}});
-  j["columns"] = columns;
+  j["columns"] = columns_json(outputs, {{"name", "t_s"}, {"unit", "s"}, {"doc", "time"}});
   j["provenance"] = provenance(o.sets);
   if (!maps.times.empty()) j["cell_maps"] = maps.json();
   if (!memory.info.empty()) j["memory_maps"] = memory.json();
@@ -488,20 +497,17 @@ int print_columns(const std::string& scenario, const std::vector<std::string>& s
                                    "contact.model: soft_soil, or the ride model)",
                                    scenario, prep.model->name()));
     for (const auto& m : maps) {
-      fmt::print("{}.csv: {}\n\n| column | unit | meaning |\n|---|---|---|\n", m.name, m.doc);
-      for (const auto& v : m.columns) fmt::print("| `{}` | {} | {} |\n", v.name, v.unit, v.doc);
+      fmt::print("{}.csv: {}\n\n", m.name, m.doc);
+      print_column_table(m.columns);
     }
     return kOk;
   }
   if (cell_maps) {
     CellMaps::plan("0", prep, true);  // the same checks as run --cell-maps
-    fmt::print("| column | unit | meaning |\n|---|---|---|\n");
-    for (const auto& v : dynamics::cell_map_columns()) fmt::print("| `{}` | {} | {} |\n", v.name, v.unit, v.doc);
+    print_column_table(dynamics::cell_map_columns());
     return kOk;
   }
-  fmt::print("| column | unit | meaning |\n|---|---|---|\n| `t_s` | s | time |\n");
-  for (const auto& v : prep.model->output_variables())
-    fmt::print("| `{}` | {} | {} |\n", v.name, v.unit == "mode" ? "name" : v.unit, v.doc);
+  print_column_table(prep.model->output_variables(), true);
   return kOk;
 }
 

@@ -348,9 +348,9 @@ SoftSoilContact::Ground SoftSoilContact::ground(const TrackKinematics& k, const 
   return g;
 }
 
-// The ground the track left during the step: per row of cells, with the row's deepest sinkage (at the
-// memory before this press), the strip its trailing end left (at least one grid spacing long) and the
-// ground under the trailing cell itself.
+// The ground the track left during the step, at the sinkage on the memory before this press: per row of
+// cells, with the row's deepest sinkage, the strip its trailing end left (at least one grid spacing
+// long) and the ground under the trailing cell itself; per column, the strip it slid off sideways.
 void SoftSoilContact::press_ground(const TrackKinematics& k, const Ground& g, double dt_s, soft::RutGrid& ruts) const {
   const std::size_t nx = nx_, ny = ny_, nw = geom_.wheel_x_m.size();
   const double* N = g.N.data();
